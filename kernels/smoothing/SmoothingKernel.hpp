@@ -1,0 +1,84 @@
+//! \brief Generic smoothing kernel W(r, h) in Dim dimensions built from a kernel definition.
+//!
+//! Convention (thesis eq. 1.45, support radius R = 2h): every kernel is written as
+//!     W(r, h) = C_d / H^d * w(u),   H = 2h,   u = r / H in [0, 1],
+//! so that the shape w(u) and the normalisation C_d come straight from Dehnen & Aly (2012),
+//! table 1. A definition supplies `name`, `norm(Dim)`, `w(u)` and `dw(u)` (dw/du); this class
+//! adds W, dW/dr and dW/dh. The smoothing length h is half the support radius for every kernel.
+#pragma once
+
+#include "Macros.hpp"
+#include "Math.hpp"
+
+namespace billow::kernels {
+
+//! Volume of the unit ball in Dim dimensions (1: 2, 2: pi, 3: 4 pi / 3).
+template <int Dim>
+BILLOW_FUNCTION constexpr double unitBallVolume() {
+    constexpr double pi = 3.14159265358979323846;
+    return Dim == 1 ? 2.0 : (Dim == 2 ? pi : 4.0 * pi / 3.0);
+}
+
+//! Smoothing kernel of definition `Def` in `Dim` dimensions; all members are static.
+template <class Def, int Dim>
+struct SmoothingKernel {
+    static_assert(Dim >= 1 && Dim <= 3, "billow supports 1, 2 and 3 dimensions");
+
+    //! The kernel definition this kernel is built from.
+    using Definition = Def;
+    //! Spatial dimension.
+    static constexpr int dim = Dim;
+    //! Support radius in units of h (R = 2h, thesis eq. 1.45-1.46).
+    static constexpr double support = 2.0;
+    //! Normalisation C_d for W = C_d / H^d w(r/H).
+    static constexpr double norm = Def::norm(Dim);
+
+    //! H^-d for support radius H.
+    BILLOW_FUNCTION static double inversePower(double inv_H) {
+        double p = inv_H;
+        for (int d = 1; d < Dim; ++d)
+            p *= inv_H;
+        return p;
+    }
+
+    //! Kernel value W(r, h); zero for r >= 2h.
+    BILLOW_FUNCTION static double W(double r, double h) {
+        const double inv_H = 1.0 / (support * h);
+        const double u = r * inv_H;
+        return u < 1.0 ? norm * inversePower(inv_H) * Def::template w<Dim>(u) : 0.0;
+    }
+
+    //! Radial derivative dW/dr at (r, h).
+    BILLOW_FUNCTION static double dWdr(double r, double h) {
+        const double inv_H = 1.0 / (support * h);
+        const double u = r * inv_H;
+        return u < 1.0 ? norm * inversePower(inv_H) * inv_H * Def::template dw<Dim>(u) : 0.0;
+    }
+
+    //! Derivative with respect to the smoothing length, dW/dh = -(d W + r dW/dr) / h.
+    BILLOW_FUNCTION static double dWdh(double r, double h) {
+        const double inv_H = 1.0 / (support * h);
+        const double u = r * inv_H;
+        if (u >= 1.0)
+            return 0.0;
+        return -norm * inversePower(inv_H) * (Dim * Def::template w<Dim>(u) + u * Def::template dw<Dim>(u)) / h;
+    }
+
+    //! Smoothing length whose support sphere holds `n_ngb` particles at number density `n`:
+    //! N_ngb = V_d (2h)^d n (the neighbour-number convention, see docs/kernels.md).
+    BILLOW_FUNCTION static double hForNeighbours(double n_ngb, double n) {
+        const double Hd = n_ngb / (unitBallVolume<Dim>() * n);
+        return 0.5 * root(Hd);
+    }
+
+private:
+    BILLOW_FUNCTION static double root(double x) {
+        if (Dim == 1)
+            return x;
+        if (Dim == 2)
+            return math::sqrt(x);
+        return math::cbrt(x);
+    }
+};
+
+} // namespace billow::kernels

@@ -1,0 +1,4 @@
+# Benchmarks (never run as tests with timing assertions).
+find_package(benchmark REQUIRED)
+add_executable(billow_bench_neighbors NeighborBuild.cpp)
+target_link_libraries(billow_bench_neighbors PRIVATE billow::core benchmark::benchmark billow_warnings)

@@ -1,0 +1,115 @@
+//! \brief Deck -> initial conditions -> Simulation<Scheme<Kernel, Dim>>.
+#include "app/Factory.hpp"
+
+#include "hydro/DensityScheme.hpp"
+#include "io/InitialConditions.hpp"
+#include "scenes/Generators.hpp"
+#include "smoothing/KernelList.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace billow {
+
+namespace {
+
+void reconcileBox(io::RunConfig& config, io::ParticleData& ics, const io::Deck& deck) {
+    auto& scene = config.scene;
+    if (ics.box.empty() && scene.box.empty())
+        throw InputError(deck.name() + ": key 'scene.box' is missing and the IC file " +
+                         scene.ic_file + " has no /Header BoxSize");
+    if (scene.box.empty()) {
+        scene.box = ics.box;
+    } else if (!ics.box.empty()) {
+        for (int d = 0; d < scene.dimension; ++d)
+            if (std::abs(ics.box[d] - scene.box[d]) > 1e-9 * scene.box[d]) {
+                std::ostringstream msg;
+                msg << deck.name() << ": key 'scene.box' has length " << scene.box[d]
+                    << " along dimension " << d << " but " << scene.ic_file
+                    << " has BoxSize " << ics.box[d] << "; make them agree or drop scene.box";
+                throw InputError(msg.str());
+            }
+    }
+    ics.box = scene.box;
+}
+
+void placeInBox(io::ParticleData& ics, const io::SceneParams& scene, const std::string& source) {
+    if (!scene.periodic)
+        return;
+    for (std::size_t k = 0; k < ics.size(); ++k)
+        for (int d = 0; d < scene.dimension; ++d) {
+            double& x = ics.coordinates[3 * k + d];
+            const double L = scene.box[d];
+            x -= L * std::floor(x / L);
+            if (x >= L)
+                x -= L;
+        }
+    std::vector<std::int64_t> ids = ics.ids;
+    std::sort(ids.begin(), ids.end());
+    const auto dup = std::adjacent_find(ids.begin(), ids.end());
+    if (dup != ids.end())
+        throw InputError(source + ": ParticleIDs are not unique (" + std::to_string(*dup) +
+                         " appears twice)");
+}
+
+template <template <class> class Scheme, int Dim, class... Defs>
+std::unique_ptr<SimulationBase> pickKernel(const std::string& kernel, kernels::KernelDefList<Defs...>,
+                                           const io::RunConfig& config, const io::Deck& deck,
+                                           const io::ParticleData& ics) {
+    std::unique_ptr<SimulationBase> sim;
+    ((kernel == Defs::name
+          ? (void)(sim = makeSimulationOf<Scheme<kernels::SmoothingKernel<Defs, Dim>>>(config, deck,
+                                                                                      ics))
+          : (void)0),
+     ...);
+    return sim;
+}
+
+template <template <class> class Scheme>
+std::unique_ptr<SimulationBase> pickDimension(const io::RunConfig& config, const io::Deck& deck,
+                                              const io::ParticleData& ics) {
+    const auto& kernel = config.hydro.kernel;
+    const kernels::AllKernelDefs all;
+    switch (config.scene.dimension) {
+    case 1:
+        return pickKernel<Scheme, 1>(kernel, all, config, deck, ics);
+    case 2:
+        return pickKernel<Scheme, 2>(kernel, all, config, deck, ics);
+    default:
+        return pickKernel<Scheme, 3>(kernel, all, config, deck, ics);
+    }
+}
+
+} // namespace
+
+io::ParticleData loadInitialConditions(io::Deck& deck, io::RunConfig& config) {
+    const auto& scene = config.scene;
+    io::ParticleData ics;
+    std::string source;
+    if (!scene.ic_file.empty()) {
+        ics = io::readInitialConditions(scene.ic_file, scene.dimension);
+        source = scene.ic_file;
+    } else {
+        ics = scenes::generate(deck, scene);
+        source = deck.name() + " (generator " + scene.generator + ")";
+    }
+    reconcileBox(config, ics, deck);
+    placeInBox(ics, config.scene, source);
+    io::validateParticles(ics, source);
+    return ics;
+}
+
+PreparedRun prepareRun(io::Deck& deck) {
+    PreparedRun run;
+    run.config = io::RunConfig::read(deck);
+    const io::ParticleData ics = loadInitialConditions(deck, run.config);
+    if (run.config.hydro.scheme == "density")
+        run.sim = pickDimension<DensityScheme>(run.config, deck, ics);
+    if (!run.sim)
+        throw std::logic_error("billow: no compiled simulation for scheme " +
+                               run.config.hydro.scheme + " kernel " + run.config.hydro.kernel);
+    return run;
+}
+
+} // namespace billow

@@ -1,0 +1,201 @@
+//! \brief Simulation<Scheme>: the time loop, outputs and logging of one compiled configuration.
+//!
+//! Included only by the generated instantiation files (one per scheme, kernel and dimension),
+//! so each combination compiles in its own translation unit.
+#pragma once
+
+#include "app/BuildInfo.hpp"
+#include "app/SimulationBase.hpp"
+#include "core/Reduce.hpp"
+#include "hydro/HydroDriver.hpp"
+#include "io/AtomicFile.hpp"
+#include "io/Deck.hpp"
+#include "io/Params.hpp"
+#include "io/Progress.hpp"
+#include "io/Snapshot.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+namespace billow {
+
+//! One run of scheme `Scheme` (which fixes kernel and dimension).
+template <class Scheme>
+class Simulation final : public SimulationBase {
+public:
+    static constexpr int Dim = Scheme::dim; //!< spatial dimension
+
+    //! Builds the particle state from validated host data.
+    Simulation(const io::RunConfig& config, const io::Deck& deck, const io::ParticleData& ics)
+        : _config(config), _deck(deck), _driver(makeBox(ics), makeParticles(config, ics),
+                                                config.hydro.search_skin) {}
+
+    std::string describe() const override {
+        std::ostringstream s;
+        s << Scheme::name << " scheme, " << Scheme::KernelType::Definition::name << " kernel, "
+          << Dim << "D, " << _driver.particles().nLocal() << " particles";
+        return s.str();
+    }
+
+    int run() override;
+
+private:
+    static Box<Dim> makeBox(const io::ParticleData& ics) {
+        Box<Dim> box;
+        for (int d = 0; d < Dim; ++d)
+            box.length[d] = ics.box[d];
+        return box;
+    }
+
+    static ParticleSet<Dim> makeParticles(const io::RunConfig& config,
+                                          const io::ParticleData& ics) {
+        double volume = 1.0;
+        for (int d = 0; d < Dim; ++d)
+            volume *= ics.box[d];
+        const double h = Scheme::KernelType::hForNeighbours(config.hydro.neighbours,
+                                                            ics.size() / volume);
+        ParticleSet<Dim> p = particlesFromHost<Dim>(ics, Scheme::fields(), h);
+        return p;
+    }
+
+    void writeSnapshot(double t);
+    void recordDiagnostics(double t, long step, double dt);
+    void writeDiagnostics() const;
+
+    io::RunConfig _config;
+    io::Deck _deck;
+    HydroDriver<Dim> _driver;
+    int _snapshot_index = 0;
+    std::string _diagnostics;
+};
+
+namespace Impl {
+
+//! Mass-weighted mean and range of the SPH density against the box mean M/V.
+template <int Dim>
+std::string densitySummary(const HydroDriver<Dim>& driver) {
+    const auto& p = driver.particles();
+    if (!p.has(ScalarField::Density))
+        return "";
+    const auto rho = p.scalar(ScalarField::Density);
+    const auto m = p.m;
+    const auto sums = deterministicSum<1>(
+        "billow::Simulation::densityCheck", p.nLocal(),
+        KOKKOS_LAMBDA(const Index i, double* s) { s[0] += m(i); });
+    double lo = 0.0, hi = 0.0;
+    Kokkos::parallel_reduce(
+        "billow::Simulation::densityRange", Kokkos::RangePolicy<ExecSpace>(0, p.nLocal()),
+        KOKKOS_LAMBDA(const Index i, double& a, double& b) {
+            a = rho(i) < a ? rho(i) : a;
+            b = rho(i) > b ? rho(i) : b;
+        },
+        Kokkos::Min<double>(lo), Kokkos::Max<double>(hi));
+    const double mean = sums[0] / driver.box().volume();
+    std::ostringstream s;
+    s << "density check: box mean M/V = " << mean << ", SPH density min " << lo << " max " << hi
+      << " (max relative deviation " << std::max(hi - mean, mean - lo) / mean << ")";
+    return s.str();
+}
+
+} // namespace Impl
+
+template <class Scheme>
+void Simulation<Scheme>::writeSnapshot(double t) {
+    ScopedRegion region("billow::Simulation::snapshot");
+    io::SnapshotMeta meta;
+    meta.deck_yaml = _deck.resolvedText();
+    for (const auto& section : _deck.resolved())
+        for (const auto& entry : section.second) {
+            std::ostringstream value;
+            value << entry.second;
+            meta.params.emplace_back(section.first.as<std::string>() + "." +
+                                         entry.first.as<std::string>(),
+                                     value.str());
+        }
+    meta.code = buildInfo();
+    const auto path = std::filesystem::path(_config.output.directory) /
+                      io::snapshotName(_snapshot_index++);
+    io::writeSnapshot(path.string(), _driver.toHost(t), meta);
+}
+
+template <class Scheme>
+void Simulation<Scheme>::recordDiagnostics(double t, long step, double dt) {
+    const Totals tot = _driver.totals();
+    char row[512];
+    std::snprintf(row, sizeof(row), "%.17g,%ld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+                  t, step, dt, tot.kinetic, tot.internal, tot.kinetic + tot.internal,
+                  tot.momentum[0], tot.momentum[1], tot.momentum[2], tot.mass);
+    _diagnostics += row;
+}
+
+template <class Scheme>
+void Simulation<Scheme>::writeDiagnostics() const {
+    const auto path = std::filesystem::path(_config.output.directory) / "diagnostics.csv";
+    io::writeTextAtomically(path.string(), "time,step,dt,kinetic,internal,total,momentum_x,"
+                                           "momentum_y,momentum_z,mass\n" +
+                                               _diagnostics);
+}
+
+template <class Scheme>
+int Simulation<Scheme>::run() {
+    namespace fs = std::filesystem;
+    const auto& tp = _config.time;
+    const auto& op = _config.output;
+    fs::create_directories(op.directory);
+    io::writeTextAtomically((fs::path(op.directory) / "run.yaml").string(), _deck.resolvedText());
+    std::printf("billow: %s\n", describe().c_str());
+
+    double t = tp.begin;
+    long step = 0;
+    _driver.rebuildNeighbors();
+    Scheme::computeHydro(_driver, _config.scene.gamma);
+    recordDiagnostics(t, step, 0.0);
+    writeSnapshot(t);
+    writeDiagnostics();
+
+    io::Progress progress(op.progress, tp.begin, tp.end);
+    double next_output = op.snapshot_every > 0.0 ? tp.begin + op.snapshot_every : tp.end;
+    const double eps = 1e-12 * std::max(1.0, std::abs(tp.end));
+    while (t < tp.end - eps && (tp.max_steps == 0 || step < tp.max_steps)) {
+        ScopedRegion region("billow::Simulation::step");
+        double dt = Scheme::timeStep(_driver, tp.courant);
+        dt = std::min(dt, std::min(next_output, tp.end) - t);
+        _driver.drift(dt);
+        _driver.rebuildNeighbors();
+        Scheme::computeHydro(_driver, _config.scene.gamma);
+        t += dt;
+        ++step;
+        if (step % op.diagnostics_every == 0)
+            recordDiagnostics(t, step, dt);
+        progress.update(step, t, dt, _driver.particles().nLocal());
+        if (t >= next_output - eps && t < tp.end - eps) {
+            writeSnapshot(t);
+            writeDiagnostics();
+            next_output += op.snapshot_every;
+        }
+    }
+    progress.finish();
+    if (step % op.diagnostics_every != 0)
+        recordDiagnostics(t, step, 0.0);
+    if (step > 0)
+        writeSnapshot(t);
+    writeDiagnostics();
+    const std::string check = Impl::densitySummary(_driver);
+    if (!check.empty())
+        std::printf("billow: %s\n", check.c_str());
+    std::printf("billow: %ld steps to t = %g; %d snapshots, diagnostics.csv and run.yaml in %s\n",
+                step, t, _snapshot_index, fs::absolute(op.directory).string().c_str());
+    return 0;
+}
+
+//! Creates a Simulation<Scheme>; instantiated once per combination in generated files.
+template <class Scheme>
+std::unique_ptr<SimulationBase> makeSimulationOf(const io::RunConfig& config, const io::Deck& deck,
+                                                 const io::ParticleData& ics) {
+    return std::make_unique<Simulation<Scheme>>(config, deck, ics);
+}
+
+} // namespace billow

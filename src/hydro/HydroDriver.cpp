@@ -1,0 +1,249 @@
+//! \brief Neighbour rebuild, drift, totals and host transfer of HydroDriver.
+#include "hydro/HydroDriver.hpp"
+
+#include "Math.hpp"
+#include "core/Reduce.hpp"
+
+namespace billow {
+
+template <int Dim>
+HydroDriver<Dim>::HydroDriver(const Box<Dim>& box, ParticleSet<Dim> particles, double skin)
+    : _box(box), _particles(std::move(particles)), _skin(skin) {}
+
+namespace Impl {
+
+template <int Dim>
+void wrapPositions(const VectorView<Dim>& x, Index n, const Box<Dim>& box) {
+    Kokkos::parallel_for(
+        "billow::HydroDriver::wrap", Kokkos::RangePolicy<ExecSpace>(0, n),
+        KOKKOS_LAMBDA(const Index i) {
+            for (int d = 0; d < Dim; ++d)
+                x(i, d) = box.wrap(x(i, d), d);
+        });
+}
+
+template <int Dim>
+void searchRadius(const ScalarView<>& h, const ScalarView<>& radius, Index n, double factor) {
+    Kokkos::parallel_for(
+        "billow::HydroDriver::radius", Kokkos::RangePolicy<ExecSpace>(0, n),
+        KOKKOS_LAMBDA(const Index i) { radius(i) = factor * h(i); });
+}
+
+template <int Dim>
+kernels::Vec<Dim> extremum(const VectorView<Dim>& x, Index n, bool upper) {
+    kernels::Vec<Dim> e;
+    for (int d = 0; d < Dim; ++d) {
+        double value = 0.0;
+        if (upper)
+            Kokkos::parallel_reduce(
+                "billow::HydroDriver::bounds", Kokkos::RangePolicy<ExecSpace>(0, n),
+                KOKKOS_LAMBDA(const Index i, double& m) { m = x(i, d) > m ? x(i, d) : m; },
+                Kokkos::Max<double>(value));
+        else
+            Kokkos::parallel_reduce(
+                "billow::HydroDriver::bounds", Kokkos::RangePolicy<ExecSpace>(0, n),
+                KOKKOS_LAMBDA(const Index i, double& m) { m = x(i, d) < m ? x(i, d) : m; },
+                Kokkos::Min<double>(value));
+        e[d] = value;
+    }
+    return e;
+}
+
+} // namespace Impl
+
+template <int Dim>
+void HydroDriver<Dim>::rebuildNeighbors() {
+    ScopedRegion region("billow::HydroDriver::rebuildNeighbors");
+    const Index n = _particles.nLocal();
+    if (_box.periodic)
+        Impl::wrapPositions<Dim>(_particles.x, n, _box);
+
+    double h_max = 0.0;
+    const auto h = _particles.h;
+    Kokkos::parallel_reduce(
+        "billow::HydroDriver::hmax", Kokkos::RangePolicy<ExecSpace>(0, n),
+        KOKKOS_LAMBDA(const Index i, double& m) { m = h(i) > m ? h(i) : m; },
+        Kokkos::Max<double>(h_max));
+    const double factor = 2.0 * (1.0 + _skin);
+    const double width = factor * h_max;
+
+    // Locals in cell order first, so that neighbours sit close in memory.
+    kernels::Vec<Dim> lo, hi;
+    if (_box.periodic) {
+        for (int d = 0; d < Dim; ++d) {
+            lo[d] = -width;
+            hi[d] = _box.length[d] + width;
+        }
+    } else {
+        lo = Impl::extremum<Dim>(_particles.x, n, false);
+        hi = Impl::extremum<Dim>(_particles.x, n, true);
+        for (int d = 0; d < Dim; ++d)
+            hi[d] = hi[d] > lo[d] ? hi[d] + 1e-12 * (hi[d] - lo[d]) : lo[d] + width;
+    }
+    // Cap cells near the particle count: more cells than particles only costs memory.
+    const long max_cells = 4L * (n + _halo.n_ghost) + 64;
+    const auto grid = CellGrid<Dim>::make(lo, hi, width, max_cells);
+    const auto local_cells = cellSort<Dim>(_particles.x, n, grid);
+    _particles.permuteLocal(local_cells.sorted);
+
+    _halo = buildHaloPlan(_particles, _box, width);
+    billow::updateGhosts(_particles, _box, _halo, FieldBit::Position | FieldBit::SmoothingLength);
+
+    const Index total = _particles.nTotal();
+    ScalarView<> radius("billow::HydroDriver::radius", total);
+    Impl::searchRadius<Dim>(_particles.h, radius, total, factor);
+    _neighbors = buildNeighborList<Dim>(_particles.x, radius, n, total, grid,
+                                        NeighborCriterion::Gather);
+}
+
+template <int Dim>
+void HydroDriver<Dim>::updateGhosts(FieldMask fields) {
+    billow::updateGhosts(_particles, _box, _halo, fields);
+}
+
+template <int Dim>
+void HydroDriver<Dim>::drift(double dt) {
+    const auto x = _particles.x;
+    const auto v = _particles.v;
+    Kokkos::parallel_for(
+        "billow::HydroDriver::drift", Kokkos::RangePolicy<ExecSpace>(0, _particles.nLocal()),
+        KOKKOS_LAMBDA(const Index i) {
+            for (int d = 0; d < Dim; ++d)
+                x(i, d) += v(i, d) * dt;
+        });
+    ExecSpace().fence();
+}
+
+template <int Dim>
+std::array<double, 2> HydroDriver<Dim>::minHMaxSpeed() const {
+    const auto h = _particles.h;
+    const auto v = _particles.v;
+    double h_min = 0.0, v2_max = 0.0;
+    Kokkos::parallel_reduce(
+        "billow::HydroDriver::hmin", Kokkos::RangePolicy<ExecSpace>(0, _particles.nLocal()),
+        KOKKOS_LAMBDA(const Index i, double& m) { m = h(i) < m ? h(i) : m; },
+        Kokkos::Min<double>(h_min));
+    Kokkos::parallel_reduce(
+        "billow::HydroDriver::vmax", Kokkos::RangePolicy<ExecSpace>(0, _particles.nLocal()),
+        KOKKOS_LAMBDA(const Index i, double& m) {
+            double v2 = 0.0;
+            for (int d = 0; d < Dim; ++d)
+                v2 += v(i, d) * v(i, d);
+            m = v2 > m ? v2 : m;
+        },
+        Kokkos::Max<double>(v2_max));
+    return {h_min, math::sqrt(v2_max)};
+}
+
+template <int Dim>
+Totals HydroDriver<Dim>::totals() const {
+    const auto m = _particles.m;
+    const auto v = _particles.v;
+    const bool has_u = _particles.has(ScalarField::InternalEnergy);
+    const auto u = has_u ? _particles.scalar(ScalarField::InternalEnergy) : ScalarView<>();
+    const auto sums = deterministicSum<3 + Dim>(
+        "billow::HydroDriver::totals", _particles.nLocal(),
+        KOKKOS_LAMBDA(const Index i, double* s) {
+            double v2 = 0.0;
+            for (int d = 0; d < Dim; ++d) {
+                v2 += v(i, d) * v(i, d);
+                s[3 + d] += m(i) * v(i, d);
+            }
+            s[0] += m(i);
+            s[1] += 0.5 * m(i) * v2;
+            s[2] += has_u ? m(i) * u(i) : 0.0;
+        });
+    Totals t;
+    t.mass = sums[0];
+    t.kinetic = sums[1];
+    t.internal = sums[2];
+    for (int d = 0; d < Dim; ++d)
+        t.momentum[d] = sums[3 + d];
+    return t;
+}
+
+template <int Dim>
+io::ParticleData HydroDriver<Dim>::toHost(double time) const {
+    const Index n = _particles.nLocal();
+    const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _particles.x);
+    const auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _particles.v);
+    const auto m = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _particles.m);
+    const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _particles.h);
+    const auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _particles.id);
+    io::ParticleData p;
+    p.dimension = Dim;
+    p.time = time;
+    for (int d = 0; d < Dim; ++d)
+        p.box.push_back(_box.length[d]);
+    p.coordinates.assign(3 * n, 0.0);
+    p.velocities.assign(3 * n, 0.0);
+    p.masses.resize(n);
+    p.smoothing_length.resize(n);
+    p.ids.resize(n);
+    for (Index i = 0; i < n; ++i) {
+        for (int d = 0; d < Dim; ++d) {
+            p.coordinates[3 * i + d] = x(i, d);
+            p.velocities[3 * i + d] = v(i, d);
+        }
+        p.masses[i] = m(i);
+        p.smoothing_length[i] = h(i);
+        p.ids[i] = id(i);
+    }
+    for (int f = 0; f < static_cast<int>(ScalarField::Count); ++f) {
+        const auto field = static_cast<ScalarField>(f);
+        if (!_particles.has(field))
+            continue;
+        const auto s = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
+                                                           _particles.scalar(field));
+        std::vector<double> values(s.data(), s.data() + n);
+        if (field == ScalarField::InternalEnergy)
+            p.internal_energy = std::move(values);
+        else
+            p.extra.push_back({fieldName(field), 1, std::move(values)});
+    }
+    if (p.internal_energy.empty())
+        p.internal_energy.assign(n, 0.0);
+    return p;
+}
+
+template <int Dim>
+ParticleSet<Dim> particlesFromHost(const io::ParticleData& data, FieldMask fields,
+                                   double default_h) {
+    const Index n = static_cast<Index>(data.size());
+    ParticleSet<Dim> p(n, fields);
+    auto x = Kokkos::create_mirror_view(p.x);
+    auto v = Kokkos::create_mirror_view(p.v);
+    auto m = Kokkos::create_mirror_view(p.m);
+    auto h = Kokkos::create_mirror_view(p.h);
+    auto id = Kokkos::create_mirror_view(p.id);
+    for (Index i = 0; i < n; ++i) {
+        for (int d = 0; d < Dim; ++d) {
+            x(i, d) = data.coordinates[3 * i + d];
+            v(i, d) = data.velocities[3 * i + d];
+        }
+        m(i) = data.masses[i];
+        h(i) = data.smoothing_length.empty() ? default_h : data.smoothing_length[i];
+        id(i) = data.ids[i];
+    }
+    Kokkos::deep_copy(p.x, x);
+    Kokkos::deep_copy(p.v, v);
+    Kokkos::deep_copy(p.m, m);
+    Kokkos::deep_copy(p.h, h);
+    Kokkos::deep_copy(p.id, id);
+    if (p.has(ScalarField::InternalEnergy)) {
+        auto u = Kokkos::create_mirror_view(p.scalar(ScalarField::InternalEnergy));
+        for (Index i = 0; i < n; ++i)
+            u(i) = data.internal_energy[i];
+        Kokkos::deep_copy(p.scalar(ScalarField::InternalEnergy), u);
+    }
+    return p;
+}
+
+template class HydroDriver<1>;
+template class HydroDriver<2>;
+template class HydroDriver<3>;
+template ParticleSet<1> particlesFromHost(const io::ParticleData&, FieldMask, double);
+template ParticleSet<2> particlesFromHost(const io::ParticleData&, FieldMask, double);
+template ParticleSet<3> particlesFromHost(const io::ParticleData&, FieldMask, double);
+
+} // namespace billow

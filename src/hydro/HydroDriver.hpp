@@ -1,0 +1,82 @@
+//! \brief Owns the particles, halo and neighbour list of a run, and launches schemes' passes.
+//!
+//! Schemes call pass() with a pair functor and the fields it reads from ghosts; the driver
+//! refreshes those ghost fields and runs the generic traversal. Under MPI only this class (and
+//! the halo) learn about other ranks.
+#pragma once
+
+#include "comm/Halo.hpp"
+#include "core/Box.hpp"
+#include "core/Profiling.hpp"
+#include "core/ParticleSet.hpp"
+#include "io/ParticleData.hpp"
+#include "neighbors/NeighborLoop.hpp"
+
+#include <array>
+#include <string>
+
+namespace billow {
+
+//! Global totals of the conserved quantities (deterministic sums).
+struct Totals {
+    double mass = 0.0;             //!< sum m
+    double kinetic = 0.0;          //!< sum m v^2 / 2
+    double internal = 0.0;         //!< sum m u
+    std::array<double, 3> momentum{}; //!< sum m v (unused components zero)
+};
+
+//! Particle state plus the machinery the passes run on.
+template <int Dim>
+class HydroDriver {
+public:
+    //! Takes the initial particles; `skin` widens the neighbour-search radius 2h by (1 + skin).
+    HydroDriver(const Box<Dim>& box, ParticleSet<Dim> particles, double skin);
+
+    //! The particles (locals then ghosts).
+    ParticleSet<Dim>& particles() { return _particles; }
+    //! The particles (locals then ghosts).
+    const ParticleSet<Dim>& particles() const { return _particles; }
+    //! The box.
+    const Box<Dim>& box() const { return _box; }
+    //! The current neighbour list (rows: local particles).
+    const NeighborList<>& neighbors() const { return _neighbors; }
+
+    //! Wraps positions into a periodic box, reorders locals by cell, rebuilds the halo plan and
+    //! the neighbour list for search radius 2 h (1 + skin).
+    void rebuildNeighbors();
+    //! Refreshes ghost copies of `fields` from their sources.
+    void updateGhosts(FieldMask fields);
+    //! x += v dt for local particles.
+    void drift(double dt);
+
+    //! Runs a pass over the neighbour list after refreshing the ghost fields it reads.
+    template <class Pass>
+    void pass(const std::string& label, FieldMask ghost_fields, const Pass& pass) {
+        ScopedRegion region(label);
+        updateGhosts(ghost_fields);
+        neighborParallelFor<Dim>(label, _neighbors, _particles.x, pass);
+        ExecSpace().fence();
+    }
+
+    //! Smallest h and largest |v| of the locals.
+    std::array<double, 2> minHMaxSpeed() const;
+    //! Mass, energies and momentum of the locals.
+    Totals totals() const;
+    //! Copies locals to the host in the snapshot layout, with the allocated scalar fields.
+    io::ParticleData toHost(double time) const;
+
+private:
+    Box<Dim> _box;
+    ParticleSet<Dim> _particles;
+    double _skin;
+    HaloPlan<Dim> _halo;
+    NeighborList<> _neighbors;
+};
+
+//! Builds a ParticleSet from host data (allocating `fields`), with h from `hydro.neighbours`
+//! where the data has none: h = hForNeighbours(N_ngb, local number density of a uniform fill).
+template <int Dim>
+ParticleSet<Dim> particlesFromHost(const io::ParticleData& data, FieldMask fields,
+                                   double default_h);
+
+} // namespace billow

@@ -1,0 +1,145 @@
+//! \brief Gadget/SWIFT IC reader.
+#include "io/InitialConditions.hpp"
+
+#include "io/Hdf5.hpp"
+#include "io/InputError.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace billow::io {
+
+namespace {
+
+std::string shapeText(const std::vector<hsize_t>& shape) {
+    if (shape.empty())
+        return "missing";
+    std::ostringstream s;
+    for (std::size_t k = 0; k < shape.size(); ++k)
+        s << (k ? " x " : "") << shape[k];
+    return s.str();
+}
+
+// Reads a dataset that must have shape N (columns == 1) or N x columns.
+void readColumns(hid_t gas, const std::string& file, const std::string& name, std::size_t n,
+                 int columns, std::vector<double>& out) {
+    const auto shape = h5::datasetShape(gas, name);
+    const bool ok = columns == 1 ? (shape.size() == 1 && shape[0] == n)
+                                 : (shape.size() == 2 && shape[0] == n &&
+                                    shape[1] == static_cast<hsize_t>(columns));
+    if (!ok) {
+        std::ostringstream expected;
+        expected << n;
+        if (columns > 1)
+            expected << " x " << columns;
+        throw InputError(file + ": dataset /PartType0/" + name + " has shape " + shapeText(shape) +
+                         ", expected " + expected.str());
+    }
+    out.resize(n * columns);
+    if (!h5::readDataset(gas, name, H5T_NATIVE_DOUBLE, out.data()))
+        throw InputError(file + ": cannot read /PartType0/" + name + " as numbers");
+}
+
+} // namespace
+
+void validateParticles(const ParticleData& p, const std::string& source) {
+    const std::size_t n = p.size();
+    auto check = [&](const std::vector<double>& values, const char* name, bool positive) {
+        for (std::size_t k = 0; k < values.size(); ++k) {
+            if (!std::isfinite(values[k]) || (positive && !(values[k] > 0.0))) {
+                std::ostringstream msg;
+                msg << source << ": " << name << " of particle " << k / (values.size() / n)
+                    << " is " << values[k] << ", expected a finite"
+                    << (positive ? " positive" : "") << " number";
+                throw InputError(msg.str());
+            }
+        }
+    };
+    if (n == 0)
+        throw InputError(source + ": no gas particles (PartType0 is empty)");
+    check(p.coordinates, "Coordinates", false);
+    check(p.velocities, "Velocities", false);
+    check(p.masses, "Masses", true);
+    check(p.internal_energy, "InternalEnergy", false);
+    check(p.smoothing_length, "SmoothingLength", true);
+    for (std::size_t k = 0; k < p.internal_energy.size(); ++k)
+        if (p.internal_energy[k] < 0.0)
+            throw InputError(source + ": InternalEnergy of particle " + std::to_string(k) +
+                             " is negative");
+    for (std::size_t k = 0; k < n; ++k)
+        for (int d = p.dimension; d < 3; ++d)
+            if (p.coordinates[3 * k + d] != 0.0 || p.velocities[3 * k + d] != 0.0)
+                throw InputError(source + ": particle " + std::to_string(k) + " has a non-zero " +
+                                 "component " + std::to_string(d) + " in a " +
+                                 std::to_string(p.dimension) + "D run");
+}
+
+ParticleData readInitialConditions(const std::string& path, int dimension) {
+    h5::QuietErrors quiet;
+    if (H5Fis_hdf5(path.c_str()) <= 0)
+        throw InputError(path + ": initial-conditions file is missing or not an HDF5 file");
+    h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    if (!file.valid())
+        throw InputError(path + ": cannot open the initial-conditions file");
+    if (!h5::exists(file.id(), "PartType0"))
+        throw InputError(path + ": no /PartType0 group (gas particles) in the IC file");
+    h5::Handle gas(H5Gopen2(file.id(), "PartType0", H5P_DEFAULT), H5Gclose);
+
+    ParticleData p;
+    p.dimension = dimension;
+    if (h5::exists(file.id(), "Header")) {
+        h5::Handle header(H5Gopen2(file.id(), "Header", H5P_DEFAULT), H5Gclose);
+        const auto dim = h5::readAttribute(header.id(), "Dimension");
+        if (!dim.empty() && static_cast<int>(dim[0]) != dimension)
+            throw InputError(path + ": /Header Dimension is " + std::to_string(int(dim[0])) +
+                             " but the deck's scene.dimension is " + std::to_string(dimension));
+        // billow's own full box wins over the scalar BoxSize it writes for yt.
+        auto box = h5::readAttribute(header.id(), "BoxLengths");
+        if (box.empty())
+            box = h5::readAttribute(header.id(), "BoxSize");
+        if (box.size() == 1)
+            box.assign(dimension, box[0]);
+        if (!box.empty()) {
+            if (static_cast<int>(box.size()) < dimension)
+                throw InputError(path + ": /Header BoxSize has " + std::to_string(box.size()) +
+                                 " values, expected 1 or " + std::to_string(dimension));
+            box.resize(dimension);
+            p.box = box;
+        }
+        const auto time = h5::readAttribute(header.id(), "Time");
+        p.time = time.empty() ? 0.0 : time[0];
+    }
+
+    const auto coord_shape = h5::datasetShape(gas.id(), "Coordinates");
+    if (coord_shape.size() != 2 || coord_shape[1] != 3)
+        throw InputError(path + ": dataset /PartType0/Coordinates has shape " +
+                         shapeText(coord_shape) + ", expected N x 3");
+    const std::size_t n = coord_shape[0];
+    readColumns(gas.id(), path, "Coordinates", n, 3, p.coordinates);
+    readColumns(gas.id(), path, "Masses", n, 1, p.masses);
+    readColumns(gas.id(), path, "InternalEnergy", n, 1, p.internal_energy);
+    if (h5::exists(gas.id(), "Velocities"))
+        readColumns(gas.id(), path, "Velocities", n, 3, p.velocities);
+    else
+        p.velocities.assign(3 * n, 0.0);
+    if (h5::exists(gas.id(), "SmoothingLength"))
+        readColumns(gas.id(), path, "SmoothingLength", n, 1, p.smoothing_length);
+    if (h5::exists(gas.id(), "ParticleIDs")) {
+        const auto shape = h5::datasetShape(gas.id(), "ParticleIDs");
+        if (shape.size() != 1 || shape[0] != n)
+            throw InputError(path + ": dataset /PartType0/ParticleIDs has shape " +
+                             shapeText(shape) + ", expected " + std::to_string(n));
+        std::vector<long long> ids(n);
+        if (!h5::readDataset(gas.id(), "ParticleIDs", H5T_NATIVE_LLONG, ids.data()))
+            throw InputError(path + ": cannot read /PartType0/ParticleIDs as integers");
+        p.ids.assign(ids.begin(), ids.end());
+    } else {
+        p.ids.resize(n);
+        for (std::size_t k = 0; k < n; ++k)
+            p.ids[k] = static_cast<std::int64_t>(k + 1);
+    }
+    validateParticles(p, path);
+    return p;
+}
+
+} // namespace billow::io

@@ -1,0 +1,21 @@
+//! \brief Reads initial conditions in the Gadget/SWIFT HDF5 IC layout, with full validation.
+#pragma once
+
+#include "io/ParticleData.hpp"
+
+#include <string>
+
+namespace billow::io {
+
+//! Reads `/Header` and `/PartType0` of `path` for a `dimension`-D run. Required:
+//! Coordinates (N x 3), Masses (N), InternalEnergy (N); optional: Velocities (N x 3, default 0),
+//! SmoothingLength (N), ParticleIDs (N, default 1..N), Header BoxSize (scalar or per dimension),
+//! Header Dimension (must match when present). Every problem throws InputError naming the file,
+//! the dataset and what was expected.
+ParticleData readInitialConditions(const std::string& path, int dimension);
+
+//! Checks sizes and finiteness of host particle data from any source; throws InputError
+//! prefixed with `source`.
+void validateParticles(const ParticleData& p, const std::string& source);
+
+} // namespace billow::io

@@ -1,0 +1,28 @@
+//! \brief The progress line: updated in place on a terminal, plain lines otherwise.
+#pragma once
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+namespace billow::io {
+
+//! Prints step, time, dt, percentage, ETA and particle updates per second.
+class Progress {
+public:
+    //! `mode` is auto | always | never (output.progress).
+    Progress(const std::string& mode, double t_begin, double t_end);
+    //! Reports the state after a step that updated `updates` particles.
+    void update(long step, double t, double dt, double updates);
+    //! Ends the line on a terminal.
+    void finish();
+
+private:
+    bool _enabled;
+    bool _tty;
+    double _t_begin, _t_end;
+    double _updates = 0.0;
+    std::chrono::steady_clock::time_point _start, _last;
+};
+
+} // namespace billow::io

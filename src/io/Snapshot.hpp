@@ -1,0 +1,26 @@
+//! \brief Gadget-layout HDF5 snapshots (readable by yt's Gadget frontend and by billow as ICs).
+#pragma once
+
+#include "io/ParticleData.hpp"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace billow::io {
+
+//! What a snapshot records besides the particles.
+struct SnapshotMeta {
+    std::string deck_yaml;                                   //!< resolved deck as YAML text
+    std::vector<std::pair<std::string, std::string>> params; //!< flattened "section.key" values
+    std::vector<std::pair<std::string, std::string>> code;   //!< /Code attributes
+};
+
+//! Writes `particles` to `path` atomically (temporary name, then rename).
+void writeSnapshot(const std::string& path, const ParticleData& particles,
+                   const SnapshotMeta& meta);
+
+//! "snapshot_0007.hdf5" for index 7.
+std::string snapshotName(int index);
+
+} // namespace billow::io

@@ -1,0 +1,69 @@
+//! \brief Uniform grid of cells no smaller than the largest search radius.
+#pragma once
+
+#include "Macros.hpp"
+#include "linalg/Vec.hpp"
+
+namespace billow {
+
+//! Cell geometry over [lo, hi) per dimension; positions outside are clamped to the edge cells,
+//! which keeps every pair closer than one cell size in the 3^Dim stencil.
+template <int Dim>
+struct CellGrid {
+    kernels::Vec<Dim> lo;       //!< lower corner
+    kernels::Vec<Dim> inv_size; //!< 1 / cell edge per dimension
+    int n[Dim];                 //!< cells per dimension
+
+    //! Grid covering [lo, hi) with cells at least `min_size` wide and at most `max_cells` cells.
+    static CellGrid make(const kernels::Vec<Dim>& lo, const kernels::Vec<Dim>& hi,
+                         double min_size, long max_cells) {
+        CellGrid g;
+        long total = 1;
+        for (int d = 0; d < Dim; ++d) {
+            const double extent = hi[d] - lo[d];
+            long nd = min_size > 0.0 ? static_cast<long>(extent / min_size) : 1;
+            g.n[d] = static_cast<int>(nd < 1 ? 1 : nd);
+            total *= g.n[d];
+        }
+        // Too many cells (tiny radii) waste memory; coarsen uniformly until under the cap.
+        while (total > max_cells) {
+            total = 1;
+            for (int d = 0; d < Dim; ++d) {
+                g.n[d] = g.n[d] > 1 ? (g.n[d] + 1) / 2 : 1;
+                total *= g.n[d];
+            }
+        }
+        for (int d = 0; d < Dim; ++d) {
+            g.lo[d] = lo[d];
+            g.inv_size[d] = g.n[d] / (hi[d] - lo[d]);
+        }
+        return g;
+    }
+
+    //! Total number of cells.
+    KOKKOS_INLINE_FUNCTION int count() const {
+        int c = 1;
+        for (int d = 0; d < Dim; ++d)
+            c *= n[d];
+        return c;
+    }
+
+    //! Cell coordinate along d of position x_d, clamped to [0, n_d).
+    KOKKOS_INLINE_FUNCTION int coord(double x, int d) const {
+        const double s = (x - lo[d]) * inv_size[d];
+        if (!(s >= 0.0)) // also catches NaN
+            return 0;
+        const int c = static_cast<int>(s);
+        return c >= n[d] ? n[d] - 1 : c;
+    }
+
+    //! Linear cell index from per-dimension coordinates (x fastest).
+    KOKKOS_INLINE_FUNCTION int linear(const int* c) const {
+        int k = c[Dim - 1];
+        for (int d = Dim - 2; d >= 0; --d)
+            k = k * n[d] + c[d];
+        return k;
+    }
+};
+
+} // namespace billow

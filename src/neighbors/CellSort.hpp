@@ -1,0 +1,74 @@
+//! \brief Device-side counting sort of particles by cell: offsets per cell and cell-ordered indices.
+//!
+//! Counting with atomics gives exact counts; the fill order inside a cell is then made
+//! deterministic by sorting each cell's (short) segment by particle index, so the result is the
+//! same on every back end and thread count.
+#pragma once
+
+#include "core/Types.hpp"
+#include "neighbors/CellGrid.hpp"
+
+namespace billow {
+
+//! Particles [0, n) grouped by cell.
+struct CellSortResult {
+    IndexView<> cell_offsets; //!< size cells+1; cell c holds sorted[cell_offsets(c) .. (c+1))
+    IndexView<> sorted;       //!< particle indices in cell order, increasing inside a cell
+    IndexView<> cell_of;      //!< cell of each particle
+};
+
+//! Sorts the first `n` positions of `x` into the cells of `grid`.
+template <int Dim, class Space = ExecSpace>
+CellSortResult cellSort(const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
+                        Index n, const CellGrid<Dim>& grid) {
+    using Mem = typename Space::memory_space;
+    const int n_cells = grid.count();
+    CellSortResult r;
+    r.cell_of = Kokkos::View<Index*, Mem>("billow::CellSort::cell_of", n);
+    r.cell_offsets = Kokkos::View<Index*, Mem>("billow::CellSort::offsets", n_cells + 1);
+    r.sorted = Kokkos::View<Index*, Mem>("billow::CellSort::sorted", n);
+    auto cell_of = r.cell_of;
+    auto offsets = r.cell_offsets;
+    auto sorted = r.sorted;
+    Kokkos::View<Index*, Mem> fill("billow::CellSort::fill", n_cells);
+
+    Kokkos::parallel_for(
+        "billow::CellSort::count", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(const Index i) {
+            int c[Dim];
+            for (int d = 0; d < Dim; ++d)
+                c[d] = grid.coord(x(i, d), d);
+            const int cell = grid.linear(c);
+            cell_of(i) = cell;
+            Kokkos::atomic_increment(&offsets(cell + 1));
+        });
+    Kokkos::parallel_scan(
+        "billow::CellSort::scan", Kokkos::RangePolicy<Space>(0, n_cells + 1),
+        KOKKOS_LAMBDA(const int c, Index& partial, const bool final) {
+            partial += offsets(c);
+            if (final)
+                offsets(c) = partial;
+        });
+    Kokkos::parallel_for(
+        "billow::CellSort::fill", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(const Index i) {
+            const int cell = cell_of(i);
+            sorted(offsets(cell) + Kokkos::atomic_fetch_add(&fill(cell), 1)) = i;
+        });
+    Kokkos::parallel_for(
+        "billow::CellSort::order", Kokkos::RangePolicy<Space>(0, n_cells),
+        KOKKOS_LAMBDA(const int c) {
+            // Insertion sort: cells hold tens to a few hundred particles.
+            for (Index k = offsets(c) + 1; k < offsets(c + 1); ++k) {
+                const Index key = sorted(k);
+                Index m = k - 1;
+                while (m >= offsets(c) && sorted(m) > key) {
+                    sorted(m + 1) = sorted(m);
+                    --m;
+                }
+                sorted(m + 1) = key;
+            }
+        });
+    Space().fence();
+    return r;
+}
+
+} // namespace billow

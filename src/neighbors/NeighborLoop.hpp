@@ -1,0 +1,45 @@
+//! \brief The one generic neighbour traversal every pass runs through (gather form).
+//!
+//! Particle i accumulates over its list in registers and writes only itself: deterministic and
+//! free of atomics. A pass supplies Accumulator, begin(i, acc), interact(i, j, pair, acc) and
+//! finish(i, acc); it never writes a loop of its own.
+#pragma once
+
+#include "Pair.hpp"
+#include "Math.hpp"
+#include "neighbors/NeighborList.hpp"
+
+#include <string>
+
+namespace billow {
+
+//! Runs `pass` over every row of `list`; `x` holds positions of locals and ghosts.
+template <int Dim, class Pass, class Space = ExecSpace>
+void neighborParallelFor(const std::string& label, const NeighborList<Space>& list,
+                         const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
+                         const Pass& pass) {
+    const auto offsets = list.offsets;
+    const auto neighbors = list.neighbors;
+    Kokkos::parallel_for(
+        label, Kokkos::RangePolicy<Space>(0, list.n_query), KOKKOS_LAMBDA(const Index i) {
+            typename Pass::Accumulator acc;
+            pass.begin(i, acc);
+            double xi[Dim];
+            for (int d = 0; d < Dim; ++d)
+                xi[d] = x(i, d);
+            for (std::size_t k = offsets(i); k < offsets(i + 1); ++k) {
+                const Index j = neighbors(k);
+                kernels::PairGeometry<Dim> pair;
+                pair.r2 = 0.0;
+                for (int d = 0; d < Dim; ++d) {
+                    pair.dx[d] = xi[d] - x(j, d);
+                    pair.r2 += pair.dx[d] * pair.dx[d];
+                }
+                pair.r = math::sqrt(pair.r2);
+                pass.interact(i, j, pair, acc);
+            }
+            pass.finish(i, acc);
+        });
+}
+
+} // namespace billow

@@ -1,0 +1,16 @@
+//! \brief Dispatch from generator names to generator functions.
+#include "scenes/Generators.hpp"
+
+namespace billow::scenes {
+
+io::ParticleData generate(io::Deck& deck, const io::SceneParams& scene) {
+    io::SectionReader r(deck, "scene.initial_conditions", true);
+    r.get<std::string>("generator", scene.generator);
+    io::ParticleData p;
+    if (scene.generator == "lattice")
+        p = generateLattice(r, scene);
+    r.finish();
+    return p;
+}
+
+} // namespace billow::scenes

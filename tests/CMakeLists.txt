@@ -1,0 +1,33 @@
+# billow's test suite: unit (kernels, neighbours, decks, I/O), physics, CLI, ecosystem (yt).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(billow_test_main STATIC support/KokkosMain.cpp)
+target_link_libraries(billow_test_main PUBLIC billow::core GTest::gtest billow_warnings)
+target_include_directories(billow_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# One executable per test directory keeps link time down; each TEST is its own ctest entry.
+add_executable(billow_unit_tests
+  unit/SmoothingKernels.cpp
+  unit/CellSort.cpp
+  unit/NeighborList.cpp
+  unit/Halo.cpp
+  unit/Deck.cpp
+  unit/Snapshot.cpp
+  unit/Reduce.cpp)
+target_link_libraries(billow_unit_tests PRIVATE billow_test_main)
+gtest_discover_tests(billow_unit_tests PROPERTIES LABELS unit ENVIRONMENT OMP_PROC_BIND=false
+                     DISCOVERY_TIMEOUT 60)
+
+add_executable(billow_physics_tests physics/FreeStreaming.cpp)
+target_link_libraries(billow_physics_tests PRIVATE billow_test_main)
+gtest_discover_tests(billow_physics_tests PROPERTIES LABELS physics ENVIRONMENT OMP_PROC_BIND=false
+                     DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli.errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TARGET_FILE:billow>)
+add_test(NAME cli.run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run.sh $<TARGET_FILE:billow>)
+set_tests_properties(cli.errors cli.run PROPERTIES LABELS cli)
+
+add_test(NAME ecosystem.yt
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ecosystem/yt.sh $<TARGET_FILE:billow>)
+set_tests_properties(ecosystem.yt PROPERTIES LABELS ecosystem)

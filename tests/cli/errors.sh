@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# \brief Bad input: exit code 2, a message naming file, line, key and expectation, and nothing
+# written (no output directory).
+source "$(dirname "$0")/common.sh"
+
+good() {
+    cat <<YAML
+scene:
+  dimension: 2
+  box: [2.0, 2.0]
+  initial_conditions: {generator: lattice, spacing: 0.125}
+hydro: {kernel: cubic_spline, neighbours: 20}
+time: {end: 0.1}
+output: {directory: out_$1}
+YAML
+}
+
+# expect_error NAME FRAGMENT... : the deck NAME.yaml fails with exit 2, stderr holds each
+# FRAGMENT, and out_NAME does not exist.
+expect_error() {
+    local name="$1"; shift
+    set +e
+    "$billow" run "$name.yaml" >stdout.txt 2>stderr.txt
+    local code=$?
+    set -e
+    [ "$code" -eq 2 ] || fail "$name: exit code $code, expected 2 ($(cat stderr.txt))"
+    for fragment in "$@"; do
+        grep -qF -- "$fragment" stderr.txt || fail "$name: message lacks '$fragment': $(cat stderr.txt)"
+    done
+    [ ! -e "out_$name" ] || fail "$name: created its output directory"
+}
+
+good unknown_key | sed 's/^hydro: {/hydro: {kernal: x, /' > unknown_key.yaml
+expect_error unknown_key "unknown_key.yaml:5:" "hydro.kernal" "allowed here"
+
+good wrong_type | sed 's/neighbours: 20/neighbours: lots/' > wrong_type.yaml
+expect_error wrong_type "wrong_type.yaml:5:" "hydro.neighbours" "expected a number"
+
+good out_of_range | sed 's/dimension: 2/dimension: 5/' > out_of_range.yaml
+expect_error out_of_range "out_of_range.yaml:2:" "scene.dimension" "1, 2 or 3"
+
+good bad_spacing | sed 's/spacing: 0.125/spacing: 0.3/' > bad_spacing.yaml
+expect_error bad_spacing "bad_spacing.yaml" "scene.initial_conditions.spacing" "divides"
+
+good missing_ic | sed 's/{generator: lattice, spacing: 0.125}/{file: nowhere.hdf5}/' > missing_ic.yaml
+expect_error missing_ic "nowhere.hdf5" "missing or not an HDF5 file"
+
+# IC files with a wrong shape and with a NaN, written by h5py as a user's script would.
+/usr/bin/python3 - <<'PY'
+import h5py, numpy as np
+def write(path, coords, masses):
+    with h5py.File(path, "w") as f:
+        h = f.create_group("Header")
+        h.attrs["BoxSize"] = 2.0
+        h.attrs["NumPart_Total"] = np.array([len(masses), 0, 0, 0, 0, 0], dtype=np.uint32)
+        g = f.create_group("PartType0")
+        g["Coordinates"] = coords
+        g["Masses"] = masses
+        g["InternalEnergy"] = np.ones(len(masses))
+n = 16
+write("shape.hdf5", np.zeros((n, 2)), np.ones(n))
+m = np.ones(n); m[3] = np.nan
+write("nan.hdf5", np.random.default_rng(1).uniform(0, 2, (n, 3)) * [1, 1, 0], m)
+PY
+good bad_shape | sed 's/{generator: lattice, spacing: 0.125}/{file: shape.hdf5}/' > bad_shape.yaml
+expect_error bad_shape "shape.hdf5" "Coordinates has shape 16 x 2, expected N x 3"
+good nan_ic | sed 's/{generator: lattice, spacing: 0.125}/{file: nan.hdf5}/' > nan_ic.yaml
+expect_error nan_ic "nan.hdf5" "Masses of particle 3"
+
+set +e
+"$billow" run good.yaml --set >/dev/null 2>stderr.txt; code=$?
+set -e
+[ "$code" -eq 2 ] || fail "--set without a value: exit $code"
+"$billow" frobnicate >/dev/null 2>stderr.txt && fail "unknown command accepted"
+grep -qF "unknown command 'frobnicate'" stderr.txt || fail "unknown command message: $(cat stderr.txt)"
+
+# `check` validates without writing anything.
+good checked > checked.yaml
+"$billow" check checked.yaml > check.txt || fail "check rejected a valid deck"
+grep -qF "valid" check.txt || fail "check output: $(cat check.txt)"
+grep -qF "courant: 0.15" check.txt || fail "check did not print resolved defaults"
+[ ! -e out_checked ] || fail "check created the output directory"
+finish

@@ -1,0 +1,169 @@
+//! \brief Neighbour lists against brute force, periodic wrap included, on every host back end.
+#include "comm/Halo.hpp"
+#include "neighbors/NeighborList.hpp"
+#include "support/RandomParticles.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <tuple>
+#include <vector>
+
+namespace {
+
+using namespace billow;
+using Pair = std::tuple<Index, Index, int>; // (i, source particle of j, image code of j)
+
+struct Scenario {
+    Index n;
+    double L, h_min, h_max;
+    test::Layout layout;
+    bool periodic;
+    NeighborCriterion criterion;
+};
+
+constexpr int kIdentityImage(int dim) { return dim == 1 ? 1 : (dim == 2 ? 4 : 13); }
+
+template <int Dim, class Space>
+std::vector<Pair> billowPairs(ParticleSet<Dim>& p, const Box<Dim>& box, const Scenario& s,
+                              NeighborList<Space>* out = nullptr) {
+    const double width = 2.0 * s.h_max;
+    const auto plan = buildHaloPlan(p, box, width);
+    updateGhosts(p, box, plan, FieldBit::Position | FieldBit::SmoothingLength);
+    const Index total = p.nTotal();
+    ScalarView<> radius("radius", total);
+    const auto h = p.h;
+    Kokkos::parallel_for(
+        "test::radius", Kokkos::RangePolicy<ExecSpace>(0, total),
+        KOKKOS_LAMBDA(const Index i) { radius(i) = 2.0 * h(i); });
+    kernels::Vec<Dim> lo, hi;
+    for (int d = 0; d < Dim; ++d) {
+        lo[d] = -width;
+        hi[d] = s.L + width;
+    }
+    const auto grid = CellGrid<Dim>::make(lo, hi, width, 1 << 22);
+    auto list = buildNeighborList<Dim, Space>(p.x, radius, p.nLocal(), total, grid, s.criterion);
+    const auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.offsets);
+    const auto nbrs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.neighbors);
+    const auto source = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.source);
+    const auto image = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.image);
+    std::vector<Pair> pairs;
+    for (Index i = 0; i < p.nLocal(); ++i)
+        for (std::size_t k = offsets(i); k < offsets(i + 1); ++k) {
+            const Index j = nbrs(k);
+            if (j < p.nLocal())
+                pairs.emplace_back(i, j, kIdentityImage(Dim));
+            else
+                pairs.emplace_back(i, source(j - p.nLocal()), image(j - p.nLocal()));
+        }
+    std::sort(pairs.begin(), pairs.end());
+    if (out)
+        *out = list;
+    return pairs;
+}
+
+template <int Dim>
+std::vector<Pair> brutePairs(const ParticleSet<Dim>& p, const Scenario& s) {
+    const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.x);
+    const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.h);
+    int images = 1;
+    for (int d = 0; d < Dim; ++d)
+        images *= s.periodic ? 3 : 1;
+    std::vector<Pair> pairs;
+    for (Index i = 0; i < p.nLocal(); ++i)
+        for (Index j = 0; j < p.nLocal(); ++j)
+            for (int k = 0; k < images; ++k) {
+                int rest = k, code = 0, stride = 1;
+                double r2 = 0.0;
+                for (int d = 0; d < Dim; ++d) {
+                    const int shift = s.periodic ? rest % 3 - 1 : 0;
+                    rest /= 3;
+                    code += (shift + 1) * stride;
+                    stride *= 3;
+                    // The same arithmetic as the halo's ghost positions and the list's test.
+                    const double dx = x(i, d) - (x(j, d) + shift * s.L);
+                    r2 += dx * dx;
+                }
+                if (i == j && code == kIdentityImage(Dim))
+                    continue;
+                double R = 2.0 * h(i);
+                if (s.criterion == NeighborCriterion::Symmetric)
+                    R = std::max(R, 2.0 * h(j));
+                if (r2 < R * R)
+                    pairs.emplace_back(i, j, code);
+            }
+    std::sort(pairs.begin(), pairs.end());
+    return pairs;
+}
+
+template <int Dim>
+void checkAgainstBruteForce(const Scenario& s) {
+    auto p = test::makeParticles<Dim>(s.n, s.L, s.h_min, s.h_max, s.layout, 42 + Dim);
+    Box<Dim> box;
+    for (int d = 0; d < Dim; ++d)
+        box.length[d] = s.L;
+    box.periodic = s.periodic;
+    const auto expected = brutePairs<Dim>(p, s);
+    const auto found = billowPairs<Dim, ExecSpace>(p, box, s);
+    ASSERT_GT(expected.size(), static_cast<std::size_t>(s.n)); // a meaningful test has pairs
+    EXPECT_EQ(found.size(), expected.size());
+    EXPECT_TRUE(found == expected);
+}
+
+const Scenario kRandomGather{600, 10.0, 0.3, 0.6, test::Layout::Random, true,
+                             NeighborCriterion::Gather};
+
+TEST(NeighborList, MatchesBruteForce1dPeriodic) {
+    checkAgainstBruteForce<1>({300, 10.0, 0.2, 0.5, test::Layout::Random, true,
+                               NeighborCriterion::Gather});
+}
+TEST(NeighborList, MatchesBruteForce2dPeriodic) {
+    checkAgainstBruteForce<2>({800, 10.0, 0.3, 0.7, test::Layout::Random, true,
+                               NeighborCriterion::Gather});
+}
+TEST(NeighborList, MatchesBruteForce3dPeriodic) {
+    checkAgainstBruteForce<3>({1500, 10.0, 0.5, 1.0, test::Layout::Random, true,
+                               NeighborCriterion::Gather});
+}
+TEST(NeighborList, MatchesBruteForce3dPeriodicSymmetric) {
+    checkAgainstBruteForce<3>({1500, 10.0, 0.4, 1.0, test::Layout::Random, true,
+                               NeighborCriterion::Symmetric});
+}
+TEST(NeighborList, MatchesBruteForce3dLatticePeriodic) {
+    // Lattice points sit at exactly tied distances: a strict test of the r < R boundary.
+    checkAgainstBruteForce<3>({1000, 10.0, 0.75, 0.75, test::Layout::Lattice, true,
+                               NeighborCriterion::Gather});
+}
+TEST(NeighborList, MatchesBruteForce2dLatticeOpen) {
+    checkAgainstBruteForce<2>({900, 10.0, 0.4, 0.8, test::Layout::Lattice, false,
+                               NeighborCriterion::Symmetric});
+}
+TEST(NeighborList, MatchesBruteForce1dOpen) {
+    checkAgainstBruteForce<1>({400, 10.0, 0.1, 0.3, test::Layout::Random, false,
+                               NeighborCriterion::Gather});
+}
+TEST(NeighborList, MatchesBruteForceWithFewCells) {
+    // Support comparable to the box: a 1-3 cell grid, where a naive stencil visits cells twice.
+    checkAgainstBruteForce<2>({200, 4.0, 0.8, 1.0, test::Layout::Random, true,
+                               NeighborCriterion::Symmetric});
+}
+
+#if defined(KOKKOS_ENABLE_SERIAL) && defined(KOKKOS_ENABLE_OPENMP)
+TEST(NeighborList, SerialAndOpenMPAgreeExactly) {
+    const Scenario s = kRandomGather;
+    auto p_serial = test::makeParticles<3>(s.n, s.L, s.h_min, s.h_max, s.layout, 5);
+    auto p_openmp = test::makeParticles<3>(s.n, s.L, s.h_min, s.h_max, s.layout, 5);
+    Box<3> box{{{s.L, s.L, s.L}}, true};
+    NeighborList<Kokkos::Serial> serial;
+    NeighborList<Kokkos::OpenMP> openmp;
+    billowPairs<3, Kokkos::Serial>(p_serial, box, s, &serial);
+    billowPairs<3, Kokkos::OpenMP>(p_openmp, box, s, &openmp);
+    ASSERT_EQ(serial.pairs(), openmp.pairs());
+    const auto a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), serial.neighbors);
+    const auto b = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), openmp.neighbors);
+    for (std::size_t k = 0; k < serial.pairs(); ++k)
+        ASSERT_EQ(a(k), b(k)) << "entry " << k;
+}
+#endif
+
+} // namespace
