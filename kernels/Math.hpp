@@ -9,10 +9,10 @@
 namespace billow::math {
 #if KOKKOS_VERSION >= 30700
 using Kokkos::abs;
-using math::cbrt;
 using Kokkos::exp;
-using math::floor;
 using Kokkos::pow;
+using math::cbrt;
+using math::floor;
 using math::sqrt;
 #else
 using Kokkos::Experimental::cbrt;
@@ -22,6 +22,8 @@ using Kokkos::Experimental::floor;
 using Kokkos::Experimental::pow;
 using Kokkos::Experimental::sqrt;
 //! |x| for doubles.
-KOKKOS_INLINE_FUNCTION double abs(double x) { return fabs(x); }
+KOKKOS_INLINE_FUNCTION double abs(double x) {
+    return fabs(x);
+}
 #endif
 } // namespace billow::math

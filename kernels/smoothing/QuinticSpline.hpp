@@ -16,8 +16,9 @@ struct QuinticSplineDef {
     //! Normalisation per dimension.
     BILLOW_FUNCTION static constexpr double norm(int dim) {
         constexpr double pi = 3.14159265358979323846;
-        return dim == 1 ? 243.0 * 3.0 / 120.0
-                        : (dim == 2 ? 243.0 * 9.0 * 7.0 / (478.0 * pi) : 243.0 * 27.0 / (120.0 * pi));
+        return dim == 1
+                   ? 243.0 * 3.0 / 120.0
+                   : (dim == 2 ? 243.0 * 9.0 * 7.0 / (478.0 * pi) : 243.0 * 27.0 / (120.0 * pi));
     }
     //! Shape w(u), u in [0, 1); the same in every dimension.
     template <int Dim>

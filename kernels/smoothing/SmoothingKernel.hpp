@@ -61,7 +61,8 @@ struct SmoothingKernel {
         const double u = r * inv_H;
         if (u >= 1.0)
             return 0.0;
-        return -norm * inversePower(inv_H) * (Dim * Def::template w<Dim>(u) + u * Def::template dw<Dim>(u)) / h;
+        return -norm * inversePower(inv_H) *
+               (Dim * Def::template w<Dim>(u) + u * Def::template dw<Dim>(u)) / h;
     }
 
     //! Smoothing length whose support sphere holds `n_ngb` particles at number density `n`:

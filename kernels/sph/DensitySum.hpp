@@ -14,12 +14,12 @@ struct DensitySumPass {
     static constexpr int Dim = Kernel::dim; //!< dimension
     using Scalars = Kokkos::View<double*, Mem>;
 
-    Scalars m;     //!< masses (locals and ghosts)
-    Scalars h;     //!< smoothing lengths (locals)
-    Scalars u;     //!< specific internal energy (locals)
-    Scalars rho;   //!< output density (locals)
-    Scalars P;     //!< output pressure (locals)
-    double gamma;  //!< adiabatic index
+    Scalars m;    //!< masses (locals and ghosts)
+    Scalars h;    //!< smoothing lengths (locals)
+    Scalars u;    //!< specific internal energy (locals)
+    Scalars rho;  //!< output density (locals)
+    Scalars P;    //!< output pressure (locals)
+    double gamma; //!< adiabatic index
 
     //! Per-particle accumulator, held in registers.
     struct Accumulator {

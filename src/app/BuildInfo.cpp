@@ -18,9 +18,8 @@ std::vector<std::pair<std::string, std::string>> buildInfo() {
     info.emplace_back("Name", "billow");
     info.emplace_back("Version", BILLOW_VERSION);
     const int kv = KOKKOS_VERSION;
-    info.emplace_back("Kokkos", std::to_string(kv / 10000) + "." +
-                                    std::to_string(kv / 100 % 100) + "." +
-                                    std::to_string(kv % 100));
+    info.emplace_back("Kokkos", std::to_string(kv / 10000) + "." + std::to_string(kv / 100 % 100) +
+                                    "." + std::to_string(kv % 100));
     std::string backends;
 #ifdef KOKKOS_ENABLE_SERIAL
     backends += "Serial ";

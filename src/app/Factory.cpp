@@ -1,10 +1,9 @@
 //! \brief Deck -> initial conditions -> Simulation<Scheme<Kernel, Dim>>.
 #include "app/Factory.hpp"
 
-#include "hydro/DensityScheme.hpp"
+#include "app/Registry.hpp"
 #include "io/InitialConditions.hpp"
 #include "scenes/Generators.hpp"
-#include "smoothing/KernelList.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,8 +25,8 @@ void reconcileBox(io::RunConfig& config, io::ParticleData& ics, const io::Deck& 
             if (std::abs(ics.box[d] - scene.box[d]) > 1e-9 * scene.box[d]) {
                 std::ostringstream msg;
                 msg << deck.name() << ": key 'scene.box' has length " << scene.box[d]
-                    << " along dimension " << d << " but " << scene.ic_file
-                    << " has BoxSize " << ics.box[d] << "; make them agree or drop scene.box";
+                    << " along dimension " << d << " but " << scene.ic_file << " has BoxSize "
+                    << ics.box[d] << "; make them agree or drop scene.box";
                 throw InputError(msg.str());
             }
     }
@@ -53,34 +52,6 @@ void placeInBox(io::ParticleData& ics, const io::SceneParams& scene, const std::
                          " appears twice)");
 }
 
-template <template <class> class Scheme, int Dim, class... Defs>
-std::unique_ptr<SimulationBase> pickKernel(const std::string& kernel, kernels::KernelDefList<Defs...>,
-                                           const io::RunConfig& config, const io::Deck& deck,
-                                           const io::ParticleData& ics) {
-    std::unique_ptr<SimulationBase> sim;
-    ((kernel == Defs::name
-          ? (void)(sim = makeSimulationOf<Scheme<kernels::SmoothingKernel<Defs, Dim>>>(config, deck,
-                                                                                      ics))
-          : (void)0),
-     ...);
-    return sim;
-}
-
-template <template <class> class Scheme>
-std::unique_ptr<SimulationBase> pickDimension(const io::RunConfig& config, const io::Deck& deck,
-                                              const io::ParticleData& ics) {
-    const auto& kernel = config.hydro.kernel;
-    const kernels::AllKernelDefs all;
-    switch (config.scene.dimension) {
-    case 1:
-        return pickKernel<Scheme, 1>(kernel, all, config, deck, ics);
-    case 2:
-        return pickKernel<Scheme, 2>(kernel, all, config, deck, ics);
-    default:
-        return pickKernel<Scheme, 3>(kernel, all, config, deck, ics);
-    }
-}
-
 } // namespace
 
 io::ParticleData loadInitialConditions(io::Deck& deck, io::RunConfig& config) {
@@ -104,12 +75,17 @@ PreparedRun prepareRun(io::Deck& deck) {
     PreparedRun run;
     run.config = io::RunConfig::read(deck);
     const io::ParticleData ics = loadInitialConditions(deck, run.config);
-    if (run.config.hydro.scheme == "density")
-        run.sim = pickDimension<DensityScheme>(run.config, deck, ics);
-    if (!run.sim)
-        throw std::logic_error("billow: no compiled simulation for scheme " +
-                               run.config.hydro.scheme + " kernel " + run.config.hydro.kernel);
-    return run;
+    const auto& c = run.config;
+    for (const auto& entry : compiledSimulations())
+        if (c.hydro.scheme == entry.scheme && c.hydro.kernel == entry.kernel &&
+            c.scene.dimension == entry.dimension) {
+            run.sim = entry.make(c, deck, ics);
+            return run;
+        }
+    throw InputError(deck.name() + ": this build of billow has no " + c.hydro.scheme +
+                     " scheme with kernel " + c.hydro.kernel + " in " +
+                     std::to_string(c.scene.dimension) +
+                     "D (CMake options BILLOW_KERNELS and BILLOW_DIMENSIONS choose what is built)");
 }
 
 } // namespace billow

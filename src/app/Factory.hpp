@@ -3,8 +3,8 @@
 
 #include "app/SimulationBase.hpp"
 #include "io/Deck.hpp"
-#include "io/ParticleData.hpp"
 #include "io/Params.hpp"
+#include "io/ParticleData.hpp"
 
 #include <memory>
 
@@ -12,8 +12,8 @@ namespace billow {
 
 //! A deck read, its initial conditions loaded and validated, and the simulation built.
 struct PreparedRun {
-    io::RunConfig config;                 //!< resolved parameters
-    std::unique_ptr<SimulationBase> sim;  //!< ready to run
+    io::RunConfig config;                //!< resolved parameters
+    std::unique_ptr<SimulationBase> sim; //!< ready to run
 };
 
 //! Reads the deck, loads or generates the initial conditions and builds the simulation.
@@ -22,10 +22,5 @@ PreparedRun prepareRun(io::Deck& deck);
 
 //! Loads (file) or generates the initial conditions of `config` and reconciles the box.
 io::ParticleData loadInitialConditions(io::Deck& deck, io::RunConfig& config);
-
-//! Declared here, defined in app/Simulation.hpp, instantiated in generated files.
-template <class Scheme>
-std::unique_ptr<SimulationBase> makeSimulationOf(const io::RunConfig& config, const io::Deck& deck,
-                                                 const io::ParticleData& ics);
 
 } // namespace billow

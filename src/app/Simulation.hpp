@@ -5,6 +5,7 @@
 #pragma once
 
 #include "app/BuildInfo.hpp"
+#include "app/Registry.hpp"
 #include "app/SimulationBase.hpp"
 #include "core/Reduce.hpp"
 #include "hydro/HydroDriver.hpp"
@@ -30,8 +31,8 @@ public:
 
     //! Builds the particle state from validated host data.
     Simulation(const io::RunConfig& config, const io::Deck& deck, const io::ParticleData& ics)
-        : _config(config), _deck(deck), _driver(makeBox(ics), makeParticles(config, ics),
-                                                config.hydro.search_skin) {}
+        : _config(config), _deck(deck),
+          _driver(makeBox(ics), makeParticles(config, ics), config.hydro.search_skin) {}
 
     std::string describe() const override {
         std::ostringstream s;
@@ -55,8 +56,8 @@ private:
         double volume = 1.0;
         for (int d = 0; d < Dim; ++d)
             volume *= ics.box[d];
-        const double h = Scheme::KernelType::hForNeighbours(config.hydro.neighbours,
-                                                            ics.size() / volume);
+        const double h =
+            Scheme::KernelType::hForNeighbours(config.hydro.neighbours, ics.size() / volume);
         ParticleSet<Dim> p = particlesFromHost<Dim>(ics, Scheme::fields(), h);
         return p;
     }
@@ -111,13 +112,12 @@ void Simulation<Scheme>::writeSnapshot(double t) {
         for (const auto& entry : section.second) {
             std::ostringstream value;
             value << entry.second;
-            meta.params.emplace_back(section.first.as<std::string>() + "." +
-                                         entry.first.as<std::string>(),
-                                     value.str());
+            meta.params.emplace_back(
+                section.first.as<std::string>() + "." + entry.first.as<std::string>(), value.str());
         }
     meta.code = buildInfo();
-    const auto path = std::filesystem::path(_config.output.directory) /
-                      io::snapshotName(_snapshot_index++);
+    const auto path =
+        std::filesystem::path(_config.output.directory) / io::snapshotName(_snapshot_index++);
     io::writeSnapshot(path.string(), _driver.toHost(t), meta);
 }
 

@@ -77,8 +77,8 @@ int execute(const Command& c) {
             throw billow::InputError("check needs a DECK");
         auto deck = loadDeck(c);
         auto prepared = billow::prepareRun(deck);
-        std::printf("# %s: valid (%s)\n%s", deck.name().c_str(),
-                    prepared.sim->describe().c_str(), deck.resolvedText().c_str());
+        std::printf("# %s: valid (%s)\n%s", deck.name().c_str(), prepared.sim->describe().c_str(),
+                    deck.resolvedText().c_str());
         return 0;
     }
     if (c.verb == "help" || c.verb == "--help" || c.verb == "-h") {

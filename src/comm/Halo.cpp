@@ -1,6 +1,8 @@
 //! \brief Periodic-image halo: plan construction (count, scan, fill) and field copies.
 #include "comm/Halo.hpp"
 
+#include "core/CopyRow.hpp"
+
 #include <sstream>
 #include <stdexcept>
 
@@ -84,14 +86,8 @@ HaloPlan<Dim> buildPeriodicPlan(const ParticleSet<Dim>& particles, const Box<Dim
 template <class View>
 void copyRows(const View& view, const IndexView<>& source, Index offset, Index n) {
     Kokkos::parallel_for(
-        "billow::Halo::copy", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const Index g) {
-            if constexpr (View::rank == 2) {
-                for (int d = 0; d < static_cast<int>(View::static_extent(1)); ++d)
-                    view(offset + g, d) = view(source(g), d);
-            } else {
-                view(offset + g) = view(source(g));
-            }
-        });
+        "billow::Halo::copy", Kokkos::RangePolicy<ExecSpace>(0, n),
+        KOKKOS_LAMBDA(const Index g) { copyRow(view, offset + g, view, source(g)); });
 }
 
 } // namespace Impl

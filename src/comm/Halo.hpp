@@ -13,10 +13,10 @@ namespace billow {
 //! Where each ghost comes from.
 template <int Dim>
 struct HaloPlan {
-    IndexView<> source;      //!< local index that ghost g copies
-    IndexView<> image;       //!< periodic image code: sum_d (s_d + 1) 3^d with s_d in {-1, 0, 1}
-    Index n_ghost = 0;       //!< number of ghosts
-    double width = 0.0;      //!< halo width the plan was built for
+    IndexView<> source; //!< local index that ghost g copies
+    IndexView<> image;  //!< periodic image code: sum_d (s_d + 1) 3^d with s_d in {-1, 0, 1}
+    Index n_ghost = 0;  //!< number of ghosts
+    double width = 0.0; //!< halo width the plan was built for
 };
 
 //! Builds the periodic-image plan for the local particles of `particles`: every local particle

@@ -44,7 +44,9 @@ private:
 };
 
 //! Union of two field bits.
-constexpr FieldMask operator|(FieldBit a, FieldBit b) { return FieldMask(a) | FieldMask(b); }
+constexpr FieldMask operator|(FieldBit a, FieldBit b) {
+    return FieldMask(a) | FieldMask(b);
+}
 
 //! The bit of an optional scalar field.
 constexpr FieldBit bitOf(ScalarField f) {

@@ -1,6 +1,8 @@
 //! \brief Allocation, growth and reordering of the particle store.
 #include "core/ParticleSet.hpp"
 
+#include "core/CopyRow.hpp"
+
 #include <stdexcept>
 
 namespace billow {
@@ -15,18 +17,10 @@ Index grownCapacity(Index needed, Index current) {
 template <class View>
 void permuteRows(View& view, const IndexView<>& order, Index n) {
     View out(Kokkos::view_alloc(view.label(), Kokkos::WithoutInitializing), view.extent(0));
-    auto in = view;
-    constexpr int cols = View::rank == 2 ? static_cast<int>(View::static_extent(1)) : 1;
+    const View in = view;
     Kokkos::parallel_for(
         "billow::ParticleSet::permute", Kokkos::RangePolicy<ExecSpace>(0, n),
-        KOKKOS_LAMBDA(const Index k) {
-            if constexpr (View::rank == 2) {
-                for (int d = 0; d < cols; ++d)
-                    out(k, d) = in(order(k), d);
-            } else {
-                out(k) = in(order(k));
-            }
-        });
+        KOKKOS_LAMBDA(const Index k) { copyRow(out, k, in, order(k)); });
     view = out;
 }
 

@@ -92,8 +92,8 @@ void HydroDriver<Dim>::rebuildNeighbors() {
     const Index total = _particles.nTotal();
     ScalarView<> radius("billow::HydroDriver::radius", total);
     Impl::searchRadius<Dim>(_particles.h, radius, total, factor);
-    _neighbors = buildNeighborList<Dim>(_particles.x, radius, n, total, grid,
-                                        NeighborCriterion::Gather);
+    _neighbors =
+        buildNeighborList<Dim>(_particles.x, radius, n, total, grid, NeighborCriterion::Gather);
 }
 
 template <int Dim>
@@ -193,8 +193,8 @@ io::ParticleData HydroDriver<Dim>::toHost(double time) const {
         const auto field = static_cast<ScalarField>(f);
         if (!_particles.has(field))
             continue;
-        const auto s = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
-                                                           _particles.scalar(field));
+        const auto s =
+            Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _particles.scalar(field));
         std::vector<double> values(s.data(), s.data() + n);
         if (field == ScalarField::InternalEnergy)
             p.internal_energy = std::move(values);

@@ -7,8 +7,8 @@
 
 #include "comm/Halo.hpp"
 #include "core/Box.hpp"
-#include "core/Profiling.hpp"
 #include "core/ParticleSet.hpp"
+#include "core/Profiling.hpp"
 #include "io/ParticleData.hpp"
 #include "neighbors/NeighborLoop.hpp"
 
@@ -19,9 +19,9 @@ namespace billow {
 
 //! Global totals of the conserved quantities (deterministic sums).
 struct Totals {
-    double mass = 0.0;             //!< sum m
-    double kinetic = 0.0;          //!< sum m v^2 / 2
-    double internal = 0.0;         //!< sum m u
+    double mass = 0.0;                //!< sum m
+    double kinetic = 0.0;             //!< sum m v^2 / 2
+    double internal = 0.0;            //!< sum m u
     std::array<double, 3> momentum{}; //!< sum m v (unused components zero)
 };
 

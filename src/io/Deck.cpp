@@ -119,8 +119,8 @@ Deck Deck::fromString(const std::string& text, const std::string& name) {
     try {
         root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
-        throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " +
-                         e.msg);
+        throw InputError(name + ":" + std::to_string(e.mark.line + 1) +
+                         ": not valid YAML: " + e.msg);
     }
     if (root.IsNull())
         root = YAML::Node(YAML::NodeType::Map);
@@ -240,8 +240,8 @@ T SectionReader::get(const std::string& key, const T& fallback) {
 template <class T>
 T SectionReader::require(const std::string& key) {
     if (!has(key))
-        throw InputError(_deck.where(_node) + "missing required key '" + _path + "." + key +
-                         "' (" + typeName<T>() + ")");
+        throw InputError(_deck.where(_node) + "missing required key '" + _path + "." + key + "' (" +
+                         typeName<T>() + ")");
     return get<T>(key, T{});
 }
 

@@ -23,9 +23,9 @@ Handle makeSpace(const std::vector<hsize_t>& dims, bool scalar) {
 void writeAttribute(hid_t obj, const std::string& name, const std::vector<double>& values,
                     bool scalar) {
     Handle space = makeSpace({values.size()}, scalar);
-    Handle attr(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT,
-                           H5P_DEFAULT),
-                H5Aclose);
+    Handle attr(
+        H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT, H5P_DEFAULT),
+        H5Aclose);
     check(attr.valid() ? H5Awrite(attr.id(), H5T_NATIVE_DOUBLE, values.data()) : -1, name);
 }
 
@@ -45,8 +45,7 @@ void writeAttribute(hid_t obj, const std::string& name, const std::string& value
     Handle attr(H5Acreate2(obj, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT),
                 H5Aclose);
     const char empty = '\0';
-    check(attr.valid() ? H5Awrite(attr.id(), type.id(), value.empty() ? &empty : value.data())
-                       : -1,
+    check(attr.valid() ? H5Awrite(attr.id(), type.id(), value.empty() ? &empty : value.data()) : -1,
           name);
 }
 
@@ -66,8 +65,8 @@ void writeDataset(hid_t group, const std::string& name, const double* data, std:
 
 void writeDataset(hid_t group, const std::string& name, const long long* data, std::size_t rows) {
     Handle space = makeSpace({rows}, false);
-    Handle set(H5Dcreate2(group, name.c_str(), H5T_STD_I64LE, space.id(), H5P_DEFAULT,
-                          H5P_DEFAULT, H5P_DEFAULT),
+    Handle set(H5Dcreate2(group, name.c_str(), H5T_STD_I64LE, space.id(), H5P_DEFAULT, H5P_DEFAULT,
+                          H5P_DEFAULT),
                H5Dclose);
     check(set.valid() ? H5Dwrite(set.id(), H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, data)
                       : -1,

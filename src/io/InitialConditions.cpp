@@ -49,8 +49,8 @@ void validateParticles(const ParticleData& p, const std::string& source) {
             if (!std::isfinite(values[k]) || (positive && !(values[k] > 0.0))) {
                 std::ostringstream msg;
                 msg << source << ": " << name << " of particle " << k / (values.size() / n)
-                    << " is " << values[k] << ", expected a finite"
-                    << (positive ? " positive" : "") << " number";
+                    << " is " << values[k] << ", expected a finite" << (positive ? " positive" : "")
+                    << " number";
                 throw InputError(msg.str());
             }
         }

@@ -10,23 +10,23 @@ namespace billow::io {
 
 //! One named per-particle dataset, `columns` values per particle, row-major.
 struct Dataset {
-    std::string name;          //!< e.g. "Density" (written under /PartType0)
-    int columns = 1;           //!< 1 for scalars, 3 for vectors
-    std::vector<double> data;  //!< rows * columns values
+    std::string name;         //!< e.g. "Density" (written under /PartType0)
+    int columns = 1;          //!< 1 for scalars, 3 for vectors
+    std::vector<double> data; //!< rows * columns values
 };
 
 //! Gas particles on the host. Vectors always have 3 columns (unused ones zero), as in Gadget.
 struct ParticleData {
-    int dimension = 3;                  //!< 1, 2 or 3
-    std::vector<double> box;            //!< box length per dimension
-    double time = 0.0;                  //!< simulation time
-    std::vector<double> coordinates;    //!< N x 3
-    std::vector<double> velocities;     //!< N x 3
-    std::vector<double> masses;         //!< N
-    std::vector<double> internal_energy;//!< N, specific internal energy u
+    int dimension = 3;                    //!< 1, 2 or 3
+    std::vector<double> box;              //!< box length per dimension
+    double time = 0.0;                    //!< simulation time
+    std::vector<double> coordinates;      //!< N x 3
+    std::vector<double> velocities;       //!< N x 3
+    std::vector<double> masses;           //!< N
+    std::vector<double> internal_energy;  //!< N, specific internal energy u
     std::vector<double> smoothing_length; //!< N, or empty to derive from the neighbour number
-    std::vector<std::int64_t> ids;      //!< N
-    std::vector<Dataset> extra;         //!< scheme fields (Density, Pressure, ...)
+    std::vector<std::int64_t> ids;        //!< N
+    std::vector<Dataset> extra;           //!< scheme fields (Density, Pressure, ...)
 
     //! Number of particles.
     std::size_t size() const { return masses.size(); }

@@ -6,11 +6,8 @@
 namespace billow::io {
 
 Progress::Progress(const std::string& mode, double t_begin, double t_end)
-    : _enabled(mode != "never"), _tty(::isatty(STDOUT_FILENO) == 1), _t_begin(t_begin),
-      _t_end(t_end), _start(std::chrono::steady_clock::now()), _last(_start) {
-    if (mode == "auto")
-        _enabled = true;
-}
+    : _enabled(mode != "never"), _every_step(mode == "always"), _tty(::isatty(STDOUT_FILENO) == 1),
+      _t_begin(t_begin), _t_end(t_end), _start(std::chrono::steady_clock::now()), _last(_start) {}
 
 void Progress::update(long step, double t, double dt, double updates) {
     _updates += updates;
@@ -19,7 +16,7 @@ void Progress::update(long step, double t, double dt, double updates) {
     const auto now = std::chrono::steady_clock::now();
     // A terminal redraws a few times per second; a log gets a line every 10 s at most.
     const double since = std::chrono::duration<double>(now - _last).count();
-    if (since < (_tty ? 0.2 : 10.0) && t < _t_end)
+    if (!_every_step && since < (_tty ? 0.2 : 10.0) && t < _t_end)
         return;
     _last = now;
     const double elapsed = std::chrono::duration<double>(now - _start).count();

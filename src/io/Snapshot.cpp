@@ -19,8 +19,7 @@ std::string snapshotName(int index) {
 namespace {
 
 void writeHeader(hid_t file, const ParticleData& p) {
-    h5::Handle header(H5Gcreate2(file, "Header", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                      H5Gclose);
+    h5::Handle header(H5Gcreate2(file, "Header", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     const auto n = static_cast<long long>(p.size());
     const std::vector<long long> npart{n & 0xffffffffLL, 0, 0, 0, 0, 0};
     const std::vector<long long> high{n >> 32, 0, 0, 0, 0, 0};
@@ -46,8 +45,7 @@ void writeHeader(hid_t file, const ParticleData& p) {
 }
 
 void writeParticles(hid_t file, const ParticleData& p) {
-    h5::Handle gas(H5Gcreate2(file, "PartType0", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                   H5Gclose);
+    h5::Handle gas(H5Gcreate2(file, "PartType0", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     const std::size_t n = p.size();
     h5::writeDataset(gas.id(), "Coordinates", p.coordinates.data(), n, 3);
     h5::writeDataset(gas.id(), "Velocities", p.velocities.data(), n, 3);
@@ -75,8 +73,7 @@ void writeSnapshot(const std::string& path, const ParticleData& particles,
         throw std::logic_error("billow: snapshot without smoothing lengths");
     writeAtomically(path, [&](const std::string& tmp) {
         h5::QuietErrors quiet; // failures become exceptions with billow's own message
-        h5::Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
-                        H5Fclose);
+        h5::Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
         if (!file.valid())
             throw std::runtime_error("billow: cannot create " + tmp);
         writeHeader(file.id(), particles);

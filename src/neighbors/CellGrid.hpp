@@ -15,8 +15,8 @@ struct CellGrid {
     int n[Dim];                 //!< cells per dimension
 
     //! Grid covering [lo, hi) with cells at least `min_size` wide and at most `max_cells` cells.
-    static CellGrid make(const kernels::Vec<Dim>& lo, const kernels::Vec<Dim>& hi,
-                         double min_size, long max_cells) {
+    static CellGrid make(const kernels::Vec<Dim>& lo, const kernels::Vec<Dim>& hi, double min_size,
+                         long max_cells) {
         CellGrid g;
         long total = 1;
         for (int d = 0; d < Dim; ++d) {

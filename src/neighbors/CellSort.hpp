@@ -1,4 +1,5 @@
-//! \brief Device-side counting sort of particles by cell: offsets per cell and cell-ordered indices.
+//! \brief Device-side counting sort of particles by cell: offsets per cell and cell-ordered
+//! indices.
 //!
 //! Counting with atomics gives exact counts; the fill order inside a cell is then made
 //! deterministic by sorting each cell's (short) segment by particle index, so the result is the
@@ -10,20 +11,23 @@
 
 namespace billow {
 
-//! Particles [0, n) grouped by cell.
+//! Particles [0, n) grouped by cell, in memory space `Mem`.
+template <class Mem = MemSpace>
 struct CellSortResult {
-    IndexView<> cell_offsets; //!< size cells+1; cell c holds sorted[cell_offsets(c) .. (c+1))
-    IndexView<> sorted;       //!< particle indices in cell order, increasing inside a cell
-    IndexView<> cell_of;      //!< cell of each particle
+    Kokkos::View<Index*, Mem>
+        cell_offsets; //!< size cells+1; cell c holds sorted[offsets(c), offsets(c+1))
+    Kokkos::View<Index*, Mem> sorted;  //!< particle indices in cell order, increasing inside a cell
+    Kokkos::View<Index*, Mem> cell_of; //!< cell of each particle
 };
 
 //! Sorts the first `n` positions of `x` into the cells of `grid`.
 template <int Dim, class Space = ExecSpace>
-CellSortResult cellSort(const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
-                        Index n, const CellGrid<Dim>& grid) {
+CellSortResult<typename Space::memory_space>
+cellSort(const Kokkos::View<double* [Dim], typename Space::memory_space>& x, Index n,
+         const CellGrid<Dim>& grid) {
     using Mem = typename Space::memory_space;
     const int n_cells = grid.count();
-    CellSortResult r;
+    CellSortResult<Mem> r;
     r.cell_of = Kokkos::View<Index*, Mem>("billow::CellSort::cell_of", n);
     r.cell_offsets = Kokkos::View<Index*, Mem>("billow::CellSort::offsets", n_cells + 1);
     r.sorted = Kokkos::View<Index*, Mem>("billow::CellSort::sorted", n);

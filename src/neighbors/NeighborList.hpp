@@ -36,12 +36,10 @@ namespace Impl {
 //! Visits every candidate j in the 3^Dim stencil of i's cell (clipped at the grid edges, so
 //! no cell is visited twice) that meets the criterion.
 template <int Dim, class XView, class RView, class Visit>
-KOKKOS_INLINE_FUNCTION void forEachNeighbor(const Index i, const XView& x, const RView& radius,
-                                            const NeighborCriterion criterion,
-                                            const CellGrid<Dim>& grid,
-                                            const Kokkos::View<Index*, typename XView::memory_space>& offsets,
-                                            const Kokkos::View<Index*, typename XView::memory_space>& sorted,
-                                            const Visit& visit) {
+KOKKOS_INLINE_FUNCTION void forEachNeighbor(
+    const Index i, const XView& x, const RView& radius, const NeighborCriterion criterion,
+    const CellGrid<Dim>& grid, const Kokkos::View<Index*, typename XView::memory_space>& offsets,
+    const Kokkos::View<Index*, typename XView::memory_space>& sorted, const Visit& visit) {
     int c[Dim], lo[Dim], hi[Dim];
     for (int d = 0; d < Dim; ++d) {
         c[d] = grid.coord(x(i, d), d);
@@ -88,11 +86,10 @@ KOKKOS_INLINE_FUNCTION void forEachNeighbor(const Index i, const XView& x, const
 template <int Dim, class Space = ExecSpace>
 NeighborList<Space>
 buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
-                  const Kokkos::View<double*, typename Space::memory_space>& radius,
-                  Index n_query, Index n_total, const CellGrid<Dim>& grid,
-                  NeighborCriterion criterion) {
+                  const Kokkos::View<double*, typename Space::memory_space>& radius, Index n_query,
+                  Index n_total, const CellGrid<Dim>& grid, NeighborCriterion criterion) {
     using Mem = typename Space::memory_space;
-    const CellSortResult cells = cellSort<Dim, Space>(x, n_total, grid);
+    const auto cells = cellSort<Dim, Space>(x, n_total, grid);
     const auto cell_offsets = cells.cell_offsets;
     const auto sorted = cells.sorted;
 

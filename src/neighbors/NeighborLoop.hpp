@@ -5,8 +5,8 @@
 //! finish(i, acc); it never writes a loop of its own.
 #pragma once
 
-#include "Pair.hpp"
 #include "Math.hpp"
+#include "Pair.hpp"
 #include "neighbors/NeighborList.hpp"
 
 #include <string>

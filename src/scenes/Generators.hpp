@@ -2,8 +2,8 @@
 #pragma once
 
 #include "io/Deck.hpp"
-#include "io/ParticleData.hpp"
 #include "io/Params.hpp"
+#include "io/ParticleData.hpp"
 
 namespace billow::scenes {
 

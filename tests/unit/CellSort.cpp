@@ -40,10 +40,18 @@ void checkCellSort(test::Layout layout) {
         EXPECT_EQ(seen[i], 1);
 }
 
-TEST(CellSort, Random1d) { checkCellSort<1>(test::Layout::Random); }
-TEST(CellSort, Random2d) { checkCellSort<2>(test::Layout::Random); }
-TEST(CellSort, Random3d) { checkCellSort<3>(test::Layout::Random); }
-TEST(CellSort, Lattice3d) { checkCellSort<3>(test::Layout::Lattice); }
+TEST(CellSort, Random1d) {
+    checkCellSort<1>(test::Layout::Random);
+}
+TEST(CellSort, Random2d) {
+    checkCellSort<2>(test::Layout::Random);
+}
+TEST(CellSort, Random3d) {
+    checkCellSort<3>(test::Layout::Random);
+}
+TEST(CellSort, Lattice3d) {
+    checkCellSort<3>(test::Layout::Lattice);
+}
 
 TEST(CellGrid, ClampsOutsidePositionsToEdgeCells) {
     kernels::Vec<2> lo{{0.0, 0.0}}, hi{{4.0, 4.0}};

@@ -39,8 +39,8 @@ TEST(Deck, ReadsValuesAndDefaults) {
     EXPECT_EQ(c.scene.box, (std::vector<double>{4.0, 2.0}));
     EXPECT_EQ(c.hydro.kernel, "cubic_spline");
     EXPECT_EQ(c.hydro.neighbours, 32.0);
-    EXPECT_DOUBLE_EQ(c.time.courant, 0.15);  // default
-    EXPECT_EQ(c.output.directory, "out");    // default
+    EXPECT_DOUBLE_EQ(c.time.courant, 0.15); // default
+    EXPECT_EQ(c.output.directory, "out");   // default
     // Defaults are recorded in the resolved deck too.
     EXPECT_EQ(deck.resolved()["time"]["courant"].as<double>(), 0.15);
     EXPECT_EQ(deck.resolved()["hydro"]["kernel"].as<std::string>(), "cubic_spline");

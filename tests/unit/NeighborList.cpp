@@ -1,6 +1,6 @@
 //! \brief Neighbour lists against brute force, periodic wrap included, on every host back end.
-#include "comm/Halo.hpp"
 #include "neighbors/NeighborList.hpp"
+#include "comm/Halo.hpp"
 #include "support/RandomParticles.hpp"
 
 #include <gtest/gtest.h>
@@ -22,7 +22,9 @@ struct Scenario {
     NeighborCriterion criterion;
 };
 
-constexpr int kIdentityImage(int dim) { return dim == 1 ? 1 : (dim == 2 ? 4 : 13); }
+constexpr int kIdentityImage(int dim) {
+    return dim == 1 ? 1 : (dim == 2 ? 4 : 13);
+}
 
 template <int Dim, class Space>
 std::vector<Pair> billowPairs(ParticleSet<Dim>& p, const Box<Dim>& box, const Scenario& s,
@@ -110,42 +112,42 @@ void checkAgainstBruteForce(const Scenario& s) {
     EXPECT_TRUE(found == expected);
 }
 
-const Scenario kRandomGather{600, 10.0, 0.3, 0.6, test::Layout::Random, true,
-                             NeighborCriterion::Gather};
+const Scenario kRandomGather{
+    600, 10.0, 0.3, 0.6, test::Layout::Random, true, NeighborCriterion::Gather};
 
 TEST(NeighborList, MatchesBruteForce1dPeriodic) {
-    checkAgainstBruteForce<1>({300, 10.0, 0.2, 0.5, test::Layout::Random, true,
-                               NeighborCriterion::Gather});
+    checkAgainstBruteForce<1>(
+        {300, 10.0, 0.2, 0.5, test::Layout::Random, true, NeighborCriterion::Gather});
 }
 TEST(NeighborList, MatchesBruteForce2dPeriodic) {
-    checkAgainstBruteForce<2>({800, 10.0, 0.3, 0.7, test::Layout::Random, true,
-                               NeighborCriterion::Gather});
+    checkAgainstBruteForce<2>(
+        {800, 10.0, 0.3, 0.7, test::Layout::Random, true, NeighborCriterion::Gather});
 }
 TEST(NeighborList, MatchesBruteForce3dPeriodic) {
-    checkAgainstBruteForce<3>({1500, 10.0, 0.5, 1.0, test::Layout::Random, true,
-                               NeighborCriterion::Gather});
+    checkAgainstBruteForce<3>(
+        {1500, 10.0, 0.5, 1.0, test::Layout::Random, true, NeighborCriterion::Gather});
 }
 TEST(NeighborList, MatchesBruteForce3dPeriodicSymmetric) {
-    checkAgainstBruteForce<3>({1500, 10.0, 0.4, 1.0, test::Layout::Random, true,
-                               NeighborCriterion::Symmetric});
+    checkAgainstBruteForce<3>(
+        {1500, 10.0, 0.4, 1.0, test::Layout::Random, true, NeighborCriterion::Symmetric});
 }
 TEST(NeighborList, MatchesBruteForce3dLatticePeriodic) {
     // Lattice points sit at exactly tied distances: a strict test of the r < R boundary.
-    checkAgainstBruteForce<3>({1000, 10.0, 0.75, 0.75, test::Layout::Lattice, true,
-                               NeighborCriterion::Gather});
+    checkAgainstBruteForce<3>(
+        {1000, 10.0, 0.75, 0.75, test::Layout::Lattice, true, NeighborCriterion::Gather});
 }
 TEST(NeighborList, MatchesBruteForce2dLatticeOpen) {
-    checkAgainstBruteForce<2>({900, 10.0, 0.4, 0.8, test::Layout::Lattice, false,
-                               NeighborCriterion::Symmetric});
+    checkAgainstBruteForce<2>(
+        {900, 10.0, 0.4, 0.8, test::Layout::Lattice, false, NeighborCriterion::Symmetric});
 }
 TEST(NeighborList, MatchesBruteForce1dOpen) {
-    checkAgainstBruteForce<1>({400, 10.0, 0.1, 0.3, test::Layout::Random, false,
-                               NeighborCriterion::Gather});
+    checkAgainstBruteForce<1>(
+        {400, 10.0, 0.1, 0.3, test::Layout::Random, false, NeighborCriterion::Gather});
 }
 TEST(NeighborList, MatchesBruteForceWithFewCells) {
     // Support comparable to the box: a 1-3 cell grid, where a naive stencil visits cells twice.
-    checkAgainstBruteForce<2>({200, 4.0, 0.8, 1.0, test::Layout::Random, true,
-                               NeighborCriterion::Symmetric});
+    checkAgainstBruteForce<2>(
+        {200, 4.0, 0.8, 1.0, test::Layout::Random, true, NeighborCriterion::Symmetric});
 }
 
 #if defined(KOKKOS_ENABLE_SERIAL) && defined(KOKKOS_ENABLE_OPENMP)

@@ -19,10 +19,11 @@ TEST(DeterministicSum, MatchesCompensatedHostSum) {
         reference += host(i);
     }
     Kokkos::deep_copy(values, host);
-    const auto sum = deterministicSum<2>("test::sum", n, KOKKOS_LAMBDA(const Index i, double* s) {
-        s[0] += values(i);
-        s[1] += 1.0;
-    });
+    const auto sum = deterministicSum<2>(
+        "test::sum", n, KOKKOS_LAMBDA(const Index i, double* s) {
+            s[0] += values(i);
+            s[1] += 1.0;
+        });
     // Blocked summation error is about n_block * eps * sum|x|, far under 1e-10 here.
     EXPECT_NEAR(sum[0], static_cast<double>(reference), 1e-10);
     EXPECT_EQ(sum[1], static_cast<double>(n));
@@ -30,7 +31,9 @@ TEST(DeterministicSum, MatchesCompensatedHostSum) {
 
 TEST(DeterministicSum, SameBitsOnRepeatAndEmptyIsZero) {
     const Index n = 50000;
-    auto f = KOKKOS_LAMBDA(const Index i, double* s) { s[0] += 1.0 / (1.0 + i); };
+    auto f = KOKKOS_LAMBDA(const Index i, double* s) {
+        s[0] += 1.0 / (1.0 + i);
+    };
     const auto a = deterministicSum<1>("test::a", n, f);
     const auto b = deterministicSum<1>("test::b", n, f);
     EXPECT_EQ(a[0], b[0]);

@@ -18,12 +18,13 @@ struct Case {
 template <class T>
 class SmoothingKernelTest : public ::testing::Test {};
 
-using AllCases = ::testing::Types<
-    Case<CubicSplineDef, 1>, Case<CubicSplineDef, 2>, Case<CubicSplineDef, 3>,
-    Case<QuinticSplineDef, 1>, Case<QuinticSplineDef, 2>, Case<QuinticSplineDef, 3>,
-    Case<WendlandC2Def, 1>, Case<WendlandC2Def, 2>, Case<WendlandC2Def, 3>,
-    Case<WendlandC4Def, 1>, Case<WendlandC4Def, 2>, Case<WendlandC4Def, 3>,
-    Case<WendlandC6Def, 1>, Case<WendlandC6Def, 2>, Case<WendlandC6Def, 3>>;
+using AllCases =
+    ::testing::Types<Case<CubicSplineDef, 1>, Case<CubicSplineDef, 2>, Case<CubicSplineDef, 3>,
+                     Case<QuinticSplineDef, 1>, Case<QuinticSplineDef, 2>,
+                     Case<QuinticSplineDef, 3>, Case<WendlandC2Def, 1>, Case<WendlandC2Def, 2>,
+                     Case<WendlandC2Def, 3>, Case<WendlandC4Def, 1>, Case<WendlandC4Def, 2>,
+                     Case<WendlandC4Def, 3>, Case<WendlandC6Def, 1>, Case<WendlandC6Def, 2>,
+                     Case<WendlandC6Def, 3>>;
 TYPED_TEST_SUITE(SmoothingKernelTest, AllCases);
 
 // Surface measure of the sphere of radius r in D dimensions: the radial integration weight.
@@ -119,10 +120,9 @@ TEST(SmoothingKernel, WendlandC6MatchesThesisEq210) {
     const double h = 1.2;
     for (int k = 0; k < 100; ++k) {
         const double q = 2.0 * k / 100.0;
-        const double f = std::pow(1.0 - q / 2.0, 8) *
-                         (4.0 * q * q * q + 25.0 * q * q / 4.0 + 4.0 * q + 1.0);
-        EXPECT_NEAR(K::W(q * h, h), 1365.0 / (512.0 * pi) * f / (h * h * h), 1e-13)
-            << "q = " << q;
+        const double f =
+            std::pow(1.0 - q / 2.0, 8) * (4.0 * q * q * q + 25.0 * q * q / 4.0 + 4.0 * q + 1.0);
+        EXPECT_NEAR(K::W(q * h, h), 1365.0 / (512.0 * pi) * f / (h * h * h), 1e-13) << "q = " << q;
     }
 }
 

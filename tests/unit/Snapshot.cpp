@@ -1,7 +1,7 @@
 //! \brief Snapshot write / IC read round trip, IC validation errors and atomic writes.
+#include "io/Snapshot.hpp"
 #include "io/InitialConditions.hpp"
 #include "io/InputError.hpp"
-#include "io/Snapshot.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -37,8 +37,8 @@ io::ParticleData sample(int dim, std::size_t n) {
 }
 
 fs::path tempDir() {
-    const auto dir = fs::temp_directory_path() /
-                     ("billow_snapshot_test_" + std::to_string(::getpid()));
+    const auto dir =
+        fs::temp_directory_path() / ("billow_snapshot_test_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     return dir;
 }
@@ -68,8 +68,8 @@ TEST(Snapshot, HeaderHasTheGadgetAttributes) {
     hid_t header = H5Gopen2(file, "Header", H5P_DEFAULT);
     for (const char* name :
          {"Time", "BoxSize", "NumPart_ThisFile", "NumPart_Total", "NumPart_Total_HighWord",
-          "MassTable", "NumFilesPerSnapshot", "Redshift", "Omega0", "OmegaLambda",
-          "HubbleParam", "Flag_Sfr", "Flag_Cooling", "Dimension", "BoxLengths"})
+          "MassTable", "NumFilesPerSnapshot", "Redshift", "Omega0", "OmegaLambda", "HubbleParam",
+          "Flag_Sfr", "Flag_Cooling", "Dimension", "BoxLengths"})
         EXPECT_GT(H5Aexists(header, name), 0) << name;
     // yt's Gadget frontend breaks on a Code attribute in the header.
     EXPECT_EQ(H5Aexists(header, "Code"), 0);

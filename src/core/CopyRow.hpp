@@ -1,0 +1,28 @@
+//! \brief Copies one particle's entry between rows of a View of rank 1 or 2 (device code).
+//!
+//! Overloads rather than `if constexpr` inside lambdas: nvcc rejects extended lambdas that
+//! first capture a variable inside a constexpr-if branch.
+#pragma once
+
+#include "core/Types.hpp"
+
+#include <type_traits>
+
+namespace billow::Impl {
+
+//! dst(a) = src(b) for one value per particle.
+template <class Dst, class Src>
+KOKKOS_INLINE_FUNCTION std::enable_if_t<Dst::rank == 1> copyRow(const Dst& dst, Index a,
+                                                                const Src& src, Index b) {
+    dst(a) = src(b);
+}
+
+//! dst(a, :) = src(b, :) for several values per particle.
+template <class Dst, class Src>
+KOKKOS_INLINE_FUNCTION std::enable_if_t<Dst::rank == 2> copyRow(const Dst& dst, Index a,
+                                                                const Src& src, Index b) {
+    for (std::size_t d = 0; d < dst.extent(1); ++d)
+        dst(a, d) = src(b, d);
+}
+
+} // namespace billow::Impl
