@@ -53,8 +53,10 @@ struct Scene {
     }
 };
 
+// Views must die before Kokkos::finalize, so main() resets this before the guard ends.
+std::unique_ptr<Scene> cached;
+
 Scene& scene(int side, double n_ngb) {
-    static std::unique_ptr<Scene> cached;
     static int cached_side = 0;
     static double cached_ngb = 0;
     if (!cached || cached_side != side || cached_ngb != n_ngb) {
@@ -120,5 +122,6 @@ int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
+    cached.reset();
     return 0;
 }

@@ -4,8 +4,8 @@
 
 #include "app/SimulationBase.hpp"
 #include "io/Deck.hpp"
-#include "io/ParticleData.hpp"
 #include "io/Params.hpp"
+#include "io/ParticleData.hpp"
 
 #include <memory>
 #include <string>
@@ -14,16 +14,15 @@
 namespace billow {
 
 //! Creates one compiled configuration.
-using SimulationMaker = std::unique_ptr<SimulationBase> (*)(const io::RunConfig&,
-                                                            const io::Deck&,
+using SimulationMaker = std::unique_ptr<SimulationBase> (*)(const io::RunConfig&, const io::Deck&,
                                                             const io::ParticleData&);
 
 //! One compiled (scheme, kernel, dimension).
 struct RegistryEntry {
-    const char* scheme;    //!< hydro.scheme
-    const char* kernel;    //!< hydro.kernel
-    int dimension;         //!< scene.dimension
-    SimulationMaker make;  //!< constructor
+    const char* scheme;   //!< hydro.scheme
+    const char* kernel;   //!< hydro.kernel
+    int dimension;        //!< scene.dimension
+    SimulationMaker make; //!< constructor
 };
 
 //! Declared here, defined in app/Simulation.hpp, instantiated in generated files.

@@ -1,4 +1,4 @@
-//! \brief Uniform grid of cells no smaller than the largest search radius.
+//! \brief Uniform grid of cells for the neighbour search, sized from the largest search radius.
 #pragma once
 
 #include "Macros.hpp"
@@ -6,17 +6,22 @@
 
 namespace billow {
 
-//! Cell geometry over [lo, hi) per dimension; positions outside are clamped to the edge cells,
-//! which keeps every pair closer than one cell size in the 3^Dim stencil.
+//! Cell geometry over [lo, hi) per dimension. Positions outside are clamped to the edge cells;
+//! clamping never increases a distance in cell units, so every pair closer than the search
+//! radius R lies within `reach[d]` cells of each other along d.
 template <int Dim>
 struct CellGrid {
     kernels::Vec<Dim> lo;       //!< lower corner
     kernels::Vec<Dim> inv_size; //!< 1 / cell edge per dimension
     int n[Dim];                 //!< cells per dimension
+    int reach[Dim];             //!< stencil half-width in cells: ceil(R / cell edge)
 
-    //! Grid covering [lo, hi) with cells at least `min_size` wide and at most `max_cells` cells.
-    static CellGrid make(const kernels::Vec<Dim>& lo, const kernels::Vec<Dim>& hi, double min_size,
-                         long max_cells) {
+    //! Grid over [lo, hi) for search radius `radius`, with cells about radius / `per_radius`
+    //! wide (smaller cells trim the stencil volume: (2 + 1/k)^d R^d instead of 27 R^3 at k = 1)
+    //! and at most `max_cells` cells.
+    static CellGrid make(const kernels::Vec<Dim>& lo, const kernels::Vec<Dim>& hi, double radius,
+                         long max_cells, int per_radius = 2) {
+        const double min_size = radius / per_radius;
         CellGrid g;
         long total = 1;
         for (int d = 0; d < Dim; ++d) {
@@ -36,6 +41,10 @@ struct CellGrid {
         for (int d = 0; d < Dim; ++d) {
             g.lo[d] = lo[d];
             g.inv_size[d] = g.n[d] / (hi[d] - lo[d]);
+            const double r = radius * g.inv_size[d];
+            g.reach[d] = static_cast<int>(r) + (static_cast<int>(r) < r ? 1 : 0);
+            if (g.reach[d] < 1)
+                g.reach[d] = 1;
         }
         return g;
     }

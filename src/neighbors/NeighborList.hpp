@@ -33,47 +33,49 @@ struct NeighborList {
 
 namespace Impl {
 
-//! Visits every candidate j in the 3^Dim stencil of i's cell (clipped at the grid edges, so
-//! no cell is visited twice) that meets the criterion.
-template <int Dim, class XView, class RView, class Visit>
-KOKKOS_INLINE_FUNCTION void forEachNeighbor(
-    const Index i, const XView& x, const RView& radius, const NeighborCriterion criterion,
-    const CellGrid<Dim>& grid, const Kokkos::View<Index*, typename XView::memory_space>& offsets,
-    const Kokkos::View<Index*, typename XView::memory_space>& sorted, const Visit& visit) {
-    int c[Dim], lo[Dim], hi[Dim];
+//! Calls visit(k, inside) for every candidate k (a position in cell order) in the stencil of i's
+//! cell (reach cells each way, clipped at the grid edges so no cell is visited twice); `inside`
+//! says whether it meets the criterion. i itself is among the candidates (inside whenever
+//! R_i > 0). Cells are stored x-fastest, so each x-row of the stencil is one contiguous range of
+//! the cell-ordered copies `xs` (positions) and `rs` (radii): candidates stream through memory,
+//! and the caller can count without a branch.
+template <int Dim, class XView, class RView, class IView, class Visit>
+KOKKOS_INLINE_FUNCTION void
+forEachNeighbor(const Index i, const XView& x, const RView& radius, const XView& xs,
+                const RView& rs, const NeighborCriterion criterion, const CellGrid<Dim>& grid,
+                const IView& offsets, const Visit& visit) {
+    int lo[Dim], hi[Dim];
+    double xi[Dim];
     for (int d = 0; d < Dim; ++d) {
-        c[d] = grid.coord(x(i, d), d);
-        lo[d] = c[d] > 0 ? c[d] - 1 : 0;
-        hi[d] = c[d] + 1 < grid.n[d] ? c[d] + 1 : grid.n[d] - 1;
+        xi[d] = x(i, d);
+        const int c = grid.coord(xi[d], d);
+        lo[d] = c - grid.reach[d] > 0 ? c - grid.reach[d] : 0;
+        hi[d] = c + grid.reach[d] < grid.n[d] ? c + grid.reach[d] : grid.n[d] - 1;
     }
     const double R_i = radius(i);
+    const bool symmetric = criterion == NeighborCriterion::Symmetric;
     int s[Dim];
     for (int d = 0; d < Dim; ++d)
         s[d] = lo[d];
     while (true) {
-        const int cell = grid.linear(s);
-        for (Index k = offsets(cell); k < offsets(cell + 1); ++k) {
-            const Index j = sorted(k);
-            if (j == i)
-                continue;
+        const int first = grid.linear(s);
+        const Index end = offsets(first + hi[0] - lo[0] + 1);
+        for (Index k = offsets(first); k < end; ++k) {
             double r2 = 0.0;
             for (int d = 0; d < Dim; ++d) {
-                const double dx = x(i, d) - x(j, d);
+                const double dx = xi[d] - xs(k, d);
                 r2 += dx * dx;
             }
-            double R = R_i;
-            if (criterion == NeighborCriterion::Symmetric && radius(j) > R)
-                R = radius(j);
-            if (r2 < R * R)
-                visit(j);
+            const double R = symmetric && rs(k) > R_i ? rs(k) : R_i;
+            visit(k, r2 < R * R);
         }
-        // Odometer over the stencil, x fastest, matching CellGrid::linear.
-        int d = 0;
+        // Odometer over the rows of the stencil (dimensions 1..Dim-1), matching CellGrid::linear.
+        int d = 1;
         while (d < Dim && ++s[d] > hi[d]) {
             s[d] = lo[d];
             ++d;
         }
-        if (d == Dim)
+        if (d >= Dim)
             break;
     }
 }
@@ -81,8 +83,8 @@ KOKKOS_INLINE_FUNCTION void forEachNeighbor(
 } // namespace Impl
 
 //! Builds the neighbour list of particles [0, n_query) against [0, n_total) of `x`.
-//! `radius` holds the search radius of all n_total particles; the grid's cells must be at least
-//! as large as the largest radius (CellGrid::make with that minimum).
+//! `radius` holds the search radius of all n_total particles; the grid must be made for the
+//! largest of them (CellGrid::make's `radius`).
 template <int Dim, class Space = ExecSpace>
 NeighborList<Space>
 buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
@@ -92,6 +94,18 @@ buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space
     const auto cells = cellSort<Dim, Space>(x, n_total, grid);
     const auto cell_offsets = cells.cell_offsets;
     const auto sorted = cells.sorted;
+    Kokkos::View<double* [Dim], Mem> xs(
+        Kokkos::view_alloc("billow::NeighborList::xs", Kokkos::WithoutInitializing), n_total);
+    Kokkos::View<double*, Mem> rs(
+        Kokkos::view_alloc("billow::NeighborList::rs", Kokkos::WithoutInitializing), n_total);
+    Kokkos::parallel_for(
+        "billow::NeighborList::gather", Kokkos::RangePolicy<Space>(0, n_total),
+        KOKKOS_LAMBDA(const Index k) {
+            const Index j = sorted(k);
+            for (int d = 0; d < Dim; ++d)
+                xs(k, d) = x(j, d);
+            rs(k) = radius(j);
+        });
 
     NeighborList<Space> list;
     list.n_query = n_query;
@@ -100,10 +114,10 @@ buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space
     Kokkos::parallel_for(
         "billow::NeighborList::count", Kokkos::RangePolicy<Space>(0, n_query),
         KOKKOS_LAMBDA(const Index i) {
-            std::size_t count = 0;
-            Impl::forEachNeighbor<Dim>(i, x, radius, criterion, grid, cell_offsets, sorted,
-                                       [&](Index) { ++count; });
-            offsets(i + 1) = count;
+            std::size_t inside = 0;
+            Impl::forEachNeighbor<Dim>(i, x, radius, xs, rs, criterion, grid, cell_offsets,
+                                       [&](Index, bool in) { inside += in; });
+            offsets(i + 1) = inside - (radius(i) > 0.0 ? 1 : 0); // i is not its own neighbour
         });
     Kokkos::parallel_scan(
         "billow::NeighborList::scan", Kokkos::RangePolicy<Space>(0, n_query + 1),
@@ -120,8 +134,11 @@ buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space
         "billow::NeighborList::fill", Kokkos::RangePolicy<Space>(0, n_query),
         KOKKOS_LAMBDA(const Index i) {
             std::size_t k = offsets(i);
-            Impl::forEachNeighbor<Dim>(i, x, radius, criterion, grid, cell_offsets, sorted,
-                                       [&](Index j) { neighbors(k++) = j; });
+            Impl::forEachNeighbor<Dim>(i, x, radius, xs, rs, criterion, grid, cell_offsets,
+                                       [&](Index c, bool in) {
+                                           if (in && sorted(c) != i)
+                                               neighbors(k++) = sorted(c);
+                                       });
         });
     Space().fence();
     return list;

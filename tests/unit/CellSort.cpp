@@ -55,8 +55,9 @@ TEST(CellSort, Lattice3d) {
 
 TEST(CellGrid, ClampsOutsidePositionsToEdgeCells) {
     kernels::Vec<2> lo{{0.0, 0.0}}, hi{{4.0, 4.0}};
-    const auto g = CellGrid<2>::make(lo, hi, 1.0, 100);
+    const auto g = CellGrid<2>::make(lo, hi, 1.0, 100, 1);
     EXPECT_EQ(g.n[0], 4);
+    EXPECT_EQ(g.reach[0], 1);
     EXPECT_EQ(g.coord(-3.0, 0), 0);
     EXPECT_EQ(g.coord(4.0, 0), 3);
     EXPECT_EQ(g.coord(1e9, 1), 3);
@@ -66,7 +67,18 @@ TEST(CellGrid, CapsTheCellCount) {
     kernels::Vec<3> lo{{0.0, 0.0, 0.0}}, hi{{1.0, 1.0, 1.0}};
     const auto g = CellGrid<3>::make(lo, hi, 1e-4, 1000);
     EXPECT_LE(g.count(), 1000);
-    EXPECT_GE(1.0 / g.n[0], 1e-4); // cells never shrink below the requested size
+    EXPECT_GE(1.0 / g.n[0], 0.5e-4); // cells never shrink below radius / per_radius
+}
+
+TEST(CellGrid, ReachCoversTheSearchRadius) {
+    kernels::Vec<3> lo{{0.0, 0.0, -1.0}}, hi{{10.0, 7.0, 1.0}};
+    for (int per_radius : {1, 2, 3}) {
+        const auto g = CellGrid<3>::make(lo, hi, 0.9, 1 << 20, per_radius);
+        for (int d = 0; d < 3; ++d) {
+            EXPECT_GE(g.reach[d] / g.inv_size[d], 0.9) << "d " << d;
+            EXPECT_LE(g.reach[d], per_radius) << "d " << d;
+        }
+    }
 }
 
 } // namespace
