@@ -31,8 +31,8 @@ public:
 
     //! Builds the particle state from validated host data.
     Simulation(const io::RunConfig& config, const io::Deck& deck, const io::ParticleData& ics)
-        : _config(config), _deck(deck),
-          _driver(makeBox(ics), makeParticles(config, ics), config.hydro.search_skin) {}
+        : _config(config), _deck(deck), _driver(makeBox(ics), makeParticles(config, ics),
+                                                config.hydro.search_skin, Scheme::criterion) {}
 
     std::string describe() const override {
         std::ostringstream s;

@@ -19,6 +19,8 @@ struct DensityScheme {
     static constexpr int dim = Kernel::dim;
     //! Name used by `hydro.scheme`.
     static constexpr const char* name = "density";
+    //! The density sum needs j inside i's own support only.
+    static constexpr NeighborCriterion criterion = NeighborCriterion::Gather;
 
     //! Fields this scheme allocates.
     static FieldMask fields() {

@@ -7,8 +7,9 @@
 namespace billow {
 
 template <int Dim>
-HydroDriver<Dim>::HydroDriver(const Box<Dim>& box, ParticleSet<Dim> particles, double skin)
-    : _box(box), _particles(std::move(particles)), _skin(skin) {}
+HydroDriver<Dim>::HydroDriver(const Box<Dim>& box, ParticleSet<Dim> particles, double skin,
+                              NeighborCriterion criterion)
+    : _box(box), _particles(std::move(particles)), _skin(skin), _criterion(criterion) {}
 
 namespace Impl {
 
@@ -92,8 +93,7 @@ void HydroDriver<Dim>::rebuildNeighbors() {
     const Index total = _particles.nTotal();
     ScalarView<> radius("billow::HydroDriver::radius", total);
     Impl::searchRadius<Dim>(_particles.h, radius, total, factor);
-    _neighbors =
-        buildNeighborList<Dim>(_particles.x, radius, n, total, grid, NeighborCriterion::Gather);
+    _neighbors = buildNeighborList<Dim>(_particles.x, radius, n, total, grid, _criterion);
 }
 
 template <int Dim>

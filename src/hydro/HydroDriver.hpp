@@ -29,8 +29,11 @@ struct Totals {
 template <int Dim>
 class HydroDriver {
 public:
-    //! Takes the initial particles; `skin` widens the neighbour-search radius 2h by (1 + skin).
-    HydroDriver(const Box<Dim>& box, ParticleSet<Dim> particles, double skin);
+    //! Takes the initial particles; `skin` widens the neighbour-search radius 2h by (1 + skin);
+    //! `criterion` is the pair set the scheme's passes need (Gather for density-only schemes,
+    //! Symmetric when a pass needs every j with i inside j's support).
+    HydroDriver(const Box<Dim>& box, ParticleSet<Dim> particles, double skin,
+                NeighborCriterion criterion = NeighborCriterion::Gather);
 
     //! The particles (locals then ghosts).
     ParticleSet<Dim>& particles() { return _particles; }
@@ -42,7 +45,7 @@ public:
     const NeighborList<>& neighbors() const { return _neighbors; }
 
     //! Wraps positions into a periodic box, reorders locals by cell, rebuilds the halo plan and
-    //! the neighbour list for search radius 2 h (1 + skin).
+    //! the neighbour list for search radius 2 h (1 + skin) with the scheme's criterion.
     void rebuildNeighbors();
     //! Refreshes ghost copies of `fields` from their sources.
     void updateGhosts(FieldMask fields);
@@ -69,6 +72,7 @@ private:
     Box<Dim> _box;
     ParticleSet<Dim> _particles;
     double _skin;
+    NeighborCriterion _criterion;
     HaloPlan<Dim> _halo;
     NeighborList<> _neighbors;
 };

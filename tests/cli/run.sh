@@ -26,4 +26,45 @@ done
 "$billow" run "${small[@]}" --set output.directory=again \
     --set "scene.initial_conditions={file: one/snapshot_0002.hdf5}" --set time.begin=1.0 \
     --set time.end=1.5 > again.log || fail "snapshot rejected as IC: $(cat again.log)"
+
+# A SWIFT makeIC.py-style file: vector BoxSize, float32 fields, uint64 IDs, extra attributes.
+/usr/bin/python3 - <<'PY'
+import h5py, numpy as np
+n = 16
+pos = np.zeros((n * n, 3))
+g = (np.arange(n) + 0.5) / n
+pos[:, 0], pos[:, 1] = [a.ravel() for a in np.meshgrid(g, g, indexing="ij")]
+with h5py.File("swift_ics.hdf5", "w") as f:
+    h = f.create_group("Header")
+    h.attrs["BoxSize"] = [1.0, 1.0, 1.0]
+    h.attrs["NumPart_Total"] = [n * n, 0, 0, 0, 0, 0]
+    h.attrs["NumPart_Total_HighWord"] = [0, 0, 0, 0, 0, 0]
+    h.attrs["Flag_Entropy_ICs"] = 0
+    h.attrs["Dimension"] = 2
+    h.attrs["Time"] = 0.0
+    p = f.create_group("PartType0")
+    p["Coordinates"] = pos
+    p["Velocities"] = np.zeros((n * n, 3), dtype=np.float32)
+    p["Masses"] = np.full(n * n, 1.0 / n**2, dtype=np.float32)
+    p["InternalEnergy"] = np.full(n * n, 1.5, dtype=np.float32)
+    p["SmoothingLength"] = np.full(n * n, 1.2 / n, dtype=np.float32)
+    p["ParticleIDs"] = np.arange(1, n * n + 1, dtype=np.uint64)
+PY
+cat > swift.yaml <<'YAML'
+scene:
+  dimension: 2
+  initial_conditions: {file: swift_ics.hdf5}
+hydro: {kernel: cubic_spline, neighbours: 20}
+time: {end: 0.0}
+output: {directory: swift}
+YAML
+"$billow" run swift.yaml > swift.log 2>&1 || fail "SWIFT-style ICs rejected: $(cat swift.log)"
+/usr/bin/python3 - <<'PY' || fail "SWIFT-style ICs not carried into the snapshot"
+import h5py, numpy as np
+with h5py.File("swift/snapshot_0000.hdf5", "r") as f:
+    assert list(f["Header"].attrs["BoxLengths"]) == [1.0, 1.0]
+    assert f["PartType0/Masses"].shape == (256,)
+    assert np.allclose(f["PartType0/SmoothingLength"][...], np.float32(1.2 / 16))
+    assert sorted(f["PartType0/ParticleIDs"][...]) == list(range(1, 257))
+PY
 finish

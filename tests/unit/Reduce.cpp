@@ -1,4 +1,4 @@
-//! \brief The deterministic sum: correct, and independent of how Kokkos schedules the blocks.
+//! \brief The deterministic sum: correct, and the same bits on repeat.
 #include "core/Reduce.hpp"
 
 #include <gtest/gtest.h>
@@ -8,6 +8,21 @@
 namespace {
 
 using namespace billow;
+
+// Device lambdas may not live in a TEST body (a private member function under nvcc).
+std::array<double, 2> sumAndCount(const ScalarView<>& values) {
+    return deterministicSum<2>(
+        "test::sum", static_cast<Index>(values.extent(0)), KOKKOS_LAMBDA(const Index i, double* s) {
+            s[0] += values(i);
+            s[1] += 1.0;
+        });
+}
+
+double harmonic(Index n) {
+    return deterministicSum<1>(
+        "test::harmonic", n,
+        KOKKOS_LAMBDA(const Index i, double* s) { s[0] += 1.0 / (1.0 + i); })[0];
+}
 
 TEST(DeterministicSum, MatchesCompensatedHostSum) {
     const Index n = 100003; // not a multiple of the block length
@@ -19,25 +34,17 @@ TEST(DeterministicSum, MatchesCompensatedHostSum) {
         reference += host(i);
     }
     Kokkos::deep_copy(values, host);
-    const auto sum = deterministicSum<2>(
-        "test::sum", n, KOKKOS_LAMBDA(const Index i, double* s) {
-            s[0] += values(i);
-            s[1] += 1.0;
-        });
-    // Blocked summation error is about n_block * eps * sum|x|, far under 1e-10 here.
+    const auto sum = sumAndCount(values);
+    // Blocked summation error is about n_block * eps * sum|x| ~ 1e-11 here, under the 1e-10 bar.
     EXPECT_NEAR(sum[0], static_cast<double>(reference), 1e-10);
     EXPECT_EQ(sum[1], static_cast<double>(n));
 }
 
 TEST(DeterministicSum, SameBitsOnRepeatAndEmptyIsZero) {
-    const Index n = 50000;
-    auto f = KOKKOS_LAMBDA(const Index i, double* s) {
-        s[0] += 1.0 / (1.0 + i);
-    };
-    const auto a = deterministicSum<1>("test::a", n, f);
-    const auto b = deterministicSum<1>("test::b", n, f);
-    EXPECT_EQ(a[0], b[0]);
-    EXPECT_EQ(deterministicSum<1>("test::empty", 0, f)[0], 0.0);
+    EXPECT_EQ(harmonic(50000), harmonic(50000));
+    EXPECT_EQ(harmonic(0), 0.0);
+    // Sum of 1/k for k = 1..50000 is ln(50000) + gamma + 1/(2n) - ...; rounding stays < 1e-12.
+    EXPECT_NEAR(harmonic(50000), std::log(50000.0) + 0.5772156649015329 + 1.0 / 100000.0, 1e-9);
 }
 
 } // namespace
