@@ -31,3 +31,7 @@ set_tests_properties(cli.errors cli.run PROPERTIES LABELS cli)
 add_test(NAME ecosystem.yt
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ecosystem/yt.sh $<TARGET_FILE:billow>)
 set_tests_properties(ecosystem.yt PROPERTIES LABELS ecosystem)
+
+# Documentation helper: the kernel table plotted by docs/plots/kernels.py.
+add_executable(billow_kernel_table support/KernelTable.cpp)
+target_link_libraries(billow_kernel_table PRIVATE billow::kernels billow_warnings)
