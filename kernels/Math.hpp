@@ -11,9 +11,9 @@ namespace billow::math {
 using Kokkos::abs;
 using Kokkos::exp;
 using Kokkos::pow;
-using math::cbrt;
-using math::floor;
-using math::sqrt;
+using Kokkos::cbrt;
+using Kokkos::floor;
+using Kokkos::sqrt;
 #else
 using Kokkos::Experimental::cbrt;
 using Kokkos::Experimental::exp;

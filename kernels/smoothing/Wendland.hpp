@@ -19,10 +19,27 @@ BILLOW_FUNCTION double ipow(double x) {
         p *= x;
     return p;
 }
+
+//! Gives a Wendland definition the w<Dim>/dw<Dim> interface of SmoothingKernel from its 1D
+//! shape (w1, dw1) and its 2D/3D shape (w3, dw3).
+template <class Def>
+struct WendlandShape {
+    //! Shape w(u) in Dim dimensions.
+    template <int Dim>
+    BILLOW_FUNCTION static double w(double u) {
+        return Dim == 1 ? Def::w1(u) : Def::w3(u);
+    }
+    //! Shape derivative dw/du in Dim dimensions.
+    template <int Dim>
+    BILLOW_FUNCTION static double dw(double u) {
+        return Dim == 1 ? Def::dw1(u) : Def::dw3(u);
+    }
+};
+
 } // namespace Impl
 
 //! Wendland C2.
-struct WendlandC2Def {
+struct WendlandC2Def : Impl::WendlandShape<WendlandC2Def> {
     //! Name used in decks.
     static constexpr const char* name = "wendland_c2";
     //! Normalisation per dimension.
@@ -38,21 +55,10 @@ struct WendlandC2Def {
     BILLOW_FUNCTION static double w3(double u) { return Impl::ipow<4>(1.0 - u) * (1.0 + 4.0 * u); }
     //! dw/du in 2D and 3D.
     BILLOW_FUNCTION static double dw3(double u) { return -20.0 * u * Impl::ipow<3>(1.0 - u); }
-
-    //! Shape w(u) in Dim dimensions.
-    template <int Dim>
-    BILLOW_FUNCTION static double w(double u) {
-        return Dim == 1 ? w1(u) : w3(u);
-    }
-    //! Shape derivative dw/du in Dim dimensions.
-    template <int Dim>
-    BILLOW_FUNCTION static double dw(double u) {
-        return Dim == 1 ? dw1(u) : dw3(u);
-    }
 };
 
 //! Wendland C4.
-struct WendlandC4Def {
+struct WendlandC4Def : Impl::WendlandShape<WendlandC4Def> {
     //! Name used in decks.
     static constexpr const char* name = "wendland_c4";
     //! Normalisation per dimension.
@@ -76,21 +82,10 @@ struct WendlandC4Def {
     BILLOW_FUNCTION static double dw3(double u) {
         return -56.0 / 3.0 * u * (1.0 + 5.0 * u) * Impl::ipow<5>(1.0 - u);
     }
-
-    //! Shape w(u) in Dim dimensions.
-    template <int Dim>
-    BILLOW_FUNCTION static double w(double u) {
-        return Dim == 1 ? w1(u) : w3(u);
-    }
-    //! Shape derivative dw/du in Dim dimensions.
-    template <int Dim>
-    BILLOW_FUNCTION static double dw(double u) {
-        return Dim == 1 ? dw1(u) : dw3(u);
-    }
 };
 
 //! Wendland C6 (thesis eq. 2.10).
-struct WendlandC6Def {
+struct WendlandC6Def : Impl::WendlandShape<WendlandC6Def> {
     //! Name used in decks.
     static constexpr const char* name = "wendland_c6";
     //! Normalisation per dimension.
@@ -113,17 +108,6 @@ struct WendlandC6Def {
     //! dw/du in 2D and 3D.
     BILLOW_FUNCTION static double dw3(double u) {
         return -22.0 * u * (1.0 + 7.0 * u + 16.0 * u * u) * Impl::ipow<7>(1.0 - u);
-    }
-
-    //! Shape w(u) in Dim dimensions.
-    template <int Dim>
-    BILLOW_FUNCTION static double w(double u) {
-        return Dim == 1 ? w1(u) : w3(u);
-    }
-    //! Shape derivative dw/du in Dim dimensions.
-    template <int Dim>
-    BILLOW_FUNCTION static double dw(double u) {
-        return Dim == 1 ? dw1(u) : dw3(u);
     }
 };
 

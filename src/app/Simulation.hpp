@@ -146,7 +146,7 @@ int Simulation<Scheme>::run() {
     const auto& op = _config.output;
     fs::create_directories(op.directory);
     io::writeTextAtomically((fs::path(op.directory) / "run.yaml").string(), _deck.resolvedText());
-    std::printf("billow: %s\n", describe().c_str());
+    std::printf("billow: %s\n%s", describe().c_str(), _deck.resolvedSummary().c_str());
 
     double t = tp.begin;
     long step = 0;

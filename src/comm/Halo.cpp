@@ -2,6 +2,7 @@
 #include "comm/Halo.hpp"
 
 #include "core/CopyRow.hpp"
+#include "core/Scan.hpp"
 
 #include <sstream>
 #include <stdexcept>
@@ -13,15 +14,15 @@ namespace Impl {
 // Per-dimension image choices of a particle: s = 0 always, s = +1 if it lies within `width`
 // of the lower face (its image sits beyond the upper one), s = -1 near the upper face.
 template <int Dim>
-KOKKOS_INLINE_FUNCTION int imageChoices(const double* x, const Box<Dim>& box, double width,
-                                        int choices[Dim][3], int count[Dim]) {
+KOKKOS_INLINE_FUNCTION int imageChoices(const VectorView<Dim>& x, Index i, const Box<Dim>& box,
+                                        double width, int choices[Dim][3], int count[Dim]) {
     int total = 1;
     for (int d = 0; d < Dim; ++d) {
         count[d] = 0;
         choices[d][count[d]++] = 0;
-        if (x[d] < width)
+        if (x(i, d) < width)
             choices[d][count[d]++] = 1;
-        if (x[d] >= box.length[d] - width)
+        if (x(i, d) >= box.length[d] - width)
             choices[d][count[d]++] = -1;
         total *= count[d];
     }
@@ -36,21 +37,10 @@ HaloPlan<Dim> buildPeriodicPlan(const ParticleSet<Dim>& particles, const Box<Dim
     IndexView<> start("billow::Halo::start", n + 1);
     Kokkos::parallel_for(
         "billow::Halo::count", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const Index i) {
-            double xi[Dim];
-            for (int d = 0; d < Dim; ++d)
-                xi[d] = x(i, d);
             int choices[Dim][3], count[Dim];
-            start(i + 1) = imageChoices<Dim>(xi, box, width, choices, count);
+            start(i + 1) = imageChoices<Dim>(x, i, box, width, choices, count);
         });
-    Index n_ghost = 0;
-    Kokkos::parallel_scan(
-        "billow::Halo::scan", Kokkos::RangePolicy<ExecSpace>(0, n + 1),
-        KOKKOS_LAMBDA(const Index i, Index& partial, const bool final) {
-            partial += start(i);
-            if (final)
-                start(i) = partial;
-        },
-        n_ghost);
+    const Index n_ghost = countsToOffsets<ExecSpace>("billow::Halo::scan", start);
 
     HaloPlan<Dim> plan;
     plan.width = width;
@@ -61,11 +51,8 @@ HaloPlan<Dim> buildPeriodicPlan(const ParticleSet<Dim>& particles, const Box<Dim
     auto image = plan.image;
     Kokkos::parallel_for(
         "billow::Halo::fill", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const Index i) {
-            double xi[Dim];
-            for (int d = 0; d < Dim; ++d)
-                xi[d] = x(i, d);
             int choices[Dim][3], count[Dim];
-            const int images = imageChoices<Dim>(xi, box, width, choices, count);
+            const int images = imageChoices<Dim>(x, i, box, width, choices, count);
             // Enumerate the product of choices in a fixed order, skipping the identity (k = 0).
             for (int k = 1; k <= images; ++k) {
                 int rest = k, code = 0, stride = 1;

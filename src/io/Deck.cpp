@@ -159,6 +159,16 @@ std::string Deck::resolvedText() const {
     return std::string(out.c_str()) + "\n";
 }
 
+std::string Deck::resolvedSummary() const {
+    std::string text;
+    for (const auto& section : _resolved) {
+        YAML::Emitter out;
+        out << YAML::Flow << section.second;
+        text += section.first.as<std::string>() + ": " + out.c_str() + "\n";
+    }
+    return text;
+}
+
 std::string Deck::where(const YAML::Node& node) const {
     if (node && node.Mark().line >= 0)
         return _name + ":" + std::to_string(node.Mark().line + 1) + ": ";

@@ -36,6 +36,8 @@ public:
     const YAML::Node& resolved() const { return _resolved; }
     //! The resolved deck as YAML text.
     std::string resolvedText() const;
+    //! The resolved deck with one line per section (flow style), for the start-of-run log.
+    std::string resolvedSummary() const;
 
     //! "file:line: " for a node, or "file: " when the node has no position.
     std::string where(const YAML::Node& node) const;

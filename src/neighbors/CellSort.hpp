@@ -6,6 +6,7 @@
 //! same on every back end and thread count.
 #pragma once
 
+#include "core/Scan.hpp"
 #include "core/Types.hpp"
 #include "neighbors/CellGrid.hpp"
 
@@ -45,13 +46,7 @@ cellSort(const Kokkos::View<double* [Dim], typename Space::memory_space>& x, Ind
             cell_of(i) = cell;
             Kokkos::atomic_increment(&offsets(cell + 1));
         });
-    Kokkos::parallel_scan(
-        "billow::CellSort::scan", Kokkos::RangePolicy<Space>(0, n_cells + 1),
-        KOKKOS_LAMBDA(const int c, Index& partial, const bool final) {
-            partial += offsets(c);
-            if (final)
-                offsets(c) = partial;
-        });
+    countsToOffsets<Space>("billow::CellSort::scan", offsets);
     Kokkos::parallel_for(
         "billow::CellSort::fill", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(const Index i) {
             const int cell = cell_of(i);

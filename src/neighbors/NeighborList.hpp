@@ -4,6 +4,7 @@
 //! list is ordered by stencil cell then particle index, so it is identical on every back end.
 #pragma once
 
+#include "core/Scan.hpp"
 #include "core/Types.hpp"
 #include "neighbors/CellSort.hpp"
 
@@ -119,16 +120,9 @@ buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space
                                        [&](Index, bool in) { inside += in; });
             offsets(i + 1) = inside - (radius(i) > 0.0 ? 1 : 0); // i is not its own neighbour
         });
-    Kokkos::parallel_scan(
-        "billow::NeighborList::scan", Kokkos::RangePolicy<Space>(0, n_query + 1),
-        KOKKOS_LAMBDA(const Index i, std::size_t& partial, const bool final) {
-            partial += offsets(i);
-            if (final)
-                offsets(i) = partial;
-        });
+    const std::size_t pairs = countsToOffsets<Space>("billow::NeighborList::scan", offsets);
     list.neighbors = Kokkos::View<Index*, Mem>(
-        Kokkos::view_alloc("billow::NeighborList::neighbors", Kokkos::WithoutInitializing),
-        list.pairs());
+        Kokkos::view_alloc("billow::NeighborList::neighbors", Kokkos::WithoutInitializing), pairs);
     auto neighbors = list.neighbors;
     Kokkos::parallel_for(
         "billow::NeighborList::fill", Kokkos::RangePolicy<Space>(0, n_query),

@@ -17,6 +17,10 @@ for f in run.yaml diagnostics.csv snapshot_0000.hdf5 snapshot_0001.hdf5 snapshot
 done
 ls one | grep -q '\.tmp' && fail "temporary files left behind"
 grep -qF "density check" one.log || fail "no density check printed"
+grep -qF "hydro: {scheme: density" one.log || fail "resolved deck not logged at start: $(head -5 one.log)"
+"$billow" run "${small[@]}" --set output.directory=progress --set output.progress=always > progress.log
+grep -qE "^step 1 .*updates/s$" progress.log || fail "no plain progress line: $(cat progress.log)"
+grep -q $'\r' progress.log && fail "progress redraws with carriage returns when not on a terminal"
 cmp -s one/diagnostics.csv two/diagnostics.csv || fail "diagnostics differ between 1 and 2 threads"
 for k in 0000 0001 0002; do
     h5diff -q "one/snapshot_$k.hdf5" "two/snapshot_$k.hdf5" /PartType0 ||
