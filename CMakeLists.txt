@@ -31,6 +31,13 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT Kokkos_ENABLE_CUDA)
     target_compile_options(billow_warnings INTERFACE -Werror)
   endif()
 endif()
+if(Kokkos_ENABLE_CUDA)
+  # nvcc only warns when device code calls a host function, which then fails at run time on a
+  # GPU: make those errors so the compile check catches them (20011: host from host-device,
+  # 20014: host from device).
+  target_compile_options(billow_warnings INTERFACE "SHELL:-Xcudafe --diag_error=20011"
+                                                   "SHELL:-Xcudafe --diag_error=20014")
+endif()
 if(BILLOW_ENABLE_SANITIZERS)
   target_compile_options(billow_warnings INTERFACE -fsanitize=address,undefined
                                                    -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -9,10 +9,10 @@
 namespace billow::math {
 #if KOKKOS_VERSION >= 30700
 using Kokkos::abs;
-using Kokkos::exp;
-using Kokkos::pow;
 using Kokkos::cbrt;
+using Kokkos::exp;
 using Kokkos::floor;
+using Kokkos::pow;
 using Kokkos::sqrt;
 #else
 using Kokkos::Experimental::cbrt;

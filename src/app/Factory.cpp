@@ -2,11 +2,13 @@
 #include "app/Factory.hpp"
 
 #include "app/Registry.hpp"
+#include "core/Types.hpp"
 #include "io/InitialConditions.hpp"
 #include "scenes/Generators.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace billow {
@@ -34,6 +36,16 @@ void reconcileBox(io::RunConfig& config, io::ParticleData& ics, const io::Deck& 
 }
 
 void placeInBox(io::ParticleData& ics, const io::SceneParams& scene, const std::string& source) {
+    if (ics.size() > static_cast<std::size_t>(std::numeric_limits<Index>::max() / 4))
+        throw InputError(source + ": " + std::to_string(ics.size()) +
+                         " particles exceed what one rank indexes (" +
+                         std::to_string(std::numeric_limits<Index>::max() / 4) + ")");
+    std::vector<std::int64_t> ids = ics.ids;
+    std::sort(ids.begin(), ids.end());
+    const auto dup = std::adjacent_find(ids.begin(), ids.end());
+    if (dup != ids.end())
+        throw InputError(source + ": ParticleIDs are not unique (" + std::to_string(*dup) +
+                         " appears twice)");
     if (!scene.periodic)
         return;
     for (std::size_t k = 0; k < ics.size(); ++k)
@@ -44,12 +56,6 @@ void placeInBox(io::ParticleData& ics, const io::SceneParams& scene, const std::
             if (x >= L)
                 x -= L;
         }
-    std::vector<std::int64_t> ids = ics.ids;
-    std::sort(ids.begin(), ids.end());
-    const auto dup = std::adjacent_find(ids.begin(), ids.end());
-    if (dup != ids.end())
-        throw InputError(source + ": ParticleIDs are not unique (" + std::to_string(*dup) +
-                         " appears twice)");
 }
 
 } // namespace
@@ -68,6 +74,15 @@ io::ParticleData loadInitialConditions(io::Deck& deck, io::RunConfig& config) {
     reconcileBox(config, ics, deck);
     placeInBox(ics, config.scene, source);
     io::validateParticles(ics, source);
+    // A run from a snapshot continues at the snapshot's time unless the deck says otherwise.
+    auto& time = config.time;
+    if (!time.begin_given && !scene.ic_file.empty()) {
+        time.begin = ics.time;
+        deck.setResolved("time.begin", ics.time);
+        if (time.end < time.begin)
+            throw InputError(deck.name() + ": key 'time.end' is " + std::to_string(time.end) +
+                             ", before the IC file's Time " + std::to_string(ics.time));
+    }
     return ics;
 }
 

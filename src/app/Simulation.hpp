@@ -32,7 +32,9 @@ public:
     //! Builds the particle state from validated host data.
     Simulation(const io::RunConfig& config, const io::Deck& deck, const io::ParticleData& ics)
         : _config(config), _deck(deck), _driver(makeBox(ics), makeParticles(config, ics),
-                                                config.hydro.search_skin, Scheme::criterion) {}
+                                                config.hydro.search_skin, Scheme::criterion) {
+        checkSearchWidth();
+    }
 
     std::string describe() const override {
         std::ostringstream s;
@@ -62,6 +64,24 @@ private:
         return p;
     }
 
+    // The periodic halo only holds images within one box length: fail before any output when
+    // the initial support (from hydro.neighbours or the ICs' SmoothingLength) is wider.
+    void checkSearchWidth() const {
+        if (!_config.scene.periodic)
+            return;
+        const double width = _driver.searchWidth();
+        for (int d = 0; d < Dim; ++d)
+            if (width > _driver.box().length[d]) {
+                std::ostringstream msg;
+                msg << _deck.name()
+                    << ": the neighbour search radius 2h(1 + hydro.search_skin) = " << width
+                    << " exceeds the periodic box length " << _driver.box().length[d]
+                    << " along dimension " << d << " (scene.box); use fewer hydro.neighbours, "
+                    << "a larger box or smaller SmoothingLength in the ICs";
+                throw InputError(msg.str());
+            }
+    }
+
     void writeSnapshot(double t);
     void recordDiagnostics(double t, long step, double dt);
     void writeDiagnostics() const;
@@ -79,9 +99,9 @@ namespace Impl {
 template <int Dim>
 std::string densitySummary(const HydroDriver<Dim>& driver) {
     const auto& p = driver.particles();
-    if (!p.has(ScalarField::Density))
+    if (!p.has(Field::Density))
         return "";
-    const auto rho = p.scalar(ScalarField::Density);
+    const auto rho = p.scalar(Field::Density);
     const auto m = p.m;
     const auto sums = deterministicSum<1>(
         "billow::Simulation::densityCheck", p.nLocal(),
@@ -149,6 +169,7 @@ int Simulation<Scheme>::run() {
     std::printf("billow: %s\n%s", describe().c_str(), _deck.resolvedSummary().c_str());
 
     double t = tp.begin;
+    double last_dt = 0.0;
     long step = 0;
     _driver.rebuildNeighbors();
     Scheme::computeHydro(_driver, _config.scene.gamma);
@@ -163,6 +184,13 @@ int Simulation<Scheme>::run() {
         ScopedRegion region("billow::Simulation::step");
         double dt = Scheme::timeStep(_driver, tp.courant);
         dt = std::min(dt, std::min(next_output, tp.end) - t);
+        if (!(dt > 0.0) || !std::isfinite(dt)) {
+            std::ostringstream msg;
+            msg << "billow: the time step collapsed to " << dt << " at t = " << t << ", step "
+                << step;
+            throw std::runtime_error(msg.str());
+        }
+        last_dt = dt;
         _driver.drift(dt);
         _driver.rebuildNeighbors();
         Scheme::computeHydro(_driver, _config.scene.gamma);
@@ -179,7 +207,7 @@ int Simulation<Scheme>::run() {
     }
     progress.finish();
     if (step % op.diagnostics_every != 0)
-        recordDiagnostics(t, step, 0.0);
+        recordDiagnostics(t, step, last_dt);
     if (step > 0)
         writeSnapshot(t);
     writeDiagnostics();

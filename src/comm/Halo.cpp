@@ -118,19 +118,11 @@ void updateGhosts(ParticleSet<Dim>& particles, const Box<Dim>& box, const HaloPl
                 }
             });
     }
-    if (fields.has(FieldBit::Velocity))
-        Impl::copyRows(particles.v, source, n_local, n);
-    if (fields.has(FieldBit::Mass))
-        Impl::copyRows(particles.m, source, n_local, n);
-    if (fields.has(FieldBit::SmoothingLength))
-        Impl::copyRows(particles.h, source, n_local, n);
-    if (fields.has(FieldBit::Id))
-        Impl::copyRows(particles.id, source, n_local, n);
-    for (int f = 0; f < static_cast<int>(ScalarField::Count); ++f) {
-        const auto field = static_cast<ScalarField>(f);
-        if (fields.has(bitOf(field)) && particles.has(field))
-            Impl::copyRows(particles.scalar(field), source, n_local, n);
-    }
+    particles.forEachView([&](const auto& view, FieldMask bit) {
+        // Positions were shifted above; everything else is a plain copy of the source row.
+        if (fields.has(bit) && !FieldMask(FieldBit::Position).has(bit))
+            Impl::copyRows(view, source, n_local, n);
+    });
     ExecSpace().fence();
 }
 

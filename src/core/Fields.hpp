@@ -1,63 +1,110 @@
-//! \brief Names of the optional per-particle fields and the mask a scheme uses to ask for them.
+//! \brief The per-particle fields: the core ones every particle has, the optional ones a scheme
+//! asks for, and the mask that names a set of them (what to allocate, what a pass reads from
+//! ghosts).
+//!
+//! Adding an optional field is one line in BILLOW_OPTIONAL_FIELDS: storage, reordering, ghost
+//! copies and snapshot output all loop over the table.
 #pragma once
 
 #include <cstdint>
 
 namespace billow {
 
-//! Optional scalar fields; positions, velocities, masses, h and IDs are always present.
-enum class ScalarField : int {
-    InternalEnergy, //!< specific internal energy u
-    Density,        //!< mass density rho
-    Pressure,       //!< thermal pressure P
-    Count           //!< number of scalar fields (not a field)
+//! How an optional field is stored per particle.
+enum class FieldKind {
+    Scalar, //!< one double: View<double*>
+    Vector, //!< Dim doubles: View<double*[Dim]>
+    Tensor, //!< Dim x Dim doubles: View<double*[Dim][Dim]>
+    Integer //!< one int: View<int*>
 };
 
-//! Fields the halo may copy to ghosts and a scene may allocate, as bits.
-enum class FieldBit : std::uint32_t {
+// One entry per optional field: X(enumerator, kind, snapshot dataset name).
+#define BILLOW_OPTIONAL_FIELDS(X)                                                                  \
+    X(InternalEnergy, Scalar, "InternalEnergy")                                                    \
+    X(Density, Scalar, "Density")                                                                  \
+    X(Pressure, Scalar, "Pressure")
+
+//! Optional fields; positions, velocities, masses, h and IDs are always present.
+enum class Field : int {
+#define BILLOW_FIELD_ENUMERATOR(name, kind, label) name,
+    BILLOW_OPTIONAL_FIELDS(BILLOW_FIELD_ENUMERATOR)
+#undef BILLOW_FIELD_ENUMERATOR
+        Count //!< number of optional fields (not a field)
+};
+
+//! Number of optional fields.
+constexpr int kFieldCount = static_cast<int>(Field::Count);
+
+//! Storage kind of an optional field.
+constexpr FieldKind kindOf(Field f) {
+    constexpr FieldKind kinds[] = {
+#define BILLOW_FIELD_KIND(name, kind, label) FieldKind::kind,
+        BILLOW_OPTIONAL_FIELDS(BILLOW_FIELD_KIND)
+#undef BILLOW_FIELD_KIND
+    };
+    return kinds[static_cast<int>(f)];
+}
+
+//! Dataset name of an optional field in snapshots.
+constexpr const char* nameOf(Field f) {
+    constexpr const char* names[] = {
+#define BILLOW_FIELD_NAME(name, kind, label) label,
+        BILLOW_OPTIONAL_FIELDS(BILLOW_FIELD_NAME)
+#undef BILLOW_FIELD_NAME
+    };
+    return names[static_cast<int>(f)];
+}
+
+//! The core fields, as mask bits.
+enum class FieldBit : std::uint64_t {
     Position = 1u << 0,
     Velocity = 1u << 1,
     Mass = 1u << 2,
     SmoothingLength = 1u << 3,
     Id = 1u << 4,
-    InternalEnergy = 1u << 5,
-    Density = 1u << 6,
-    Pressure = 1u << 7,
 };
 
-//! A set of fields.
+//! A set of core and optional fields.
 class FieldMask {
 public:
     constexpr FieldMask() = default;
-    //! A mask with one field.
-    constexpr FieldMask(FieldBit b) : _bits(static_cast<std::uint32_t>(b)) {}
+    //! A mask with one core field.
+    constexpr FieldMask(FieldBit b) : _bits(static_cast<std::uint64_t>(b)) {}
+    //! A mask with one optional field.
+    constexpr FieldMask(Field f) : _bits(std::uint64_t{1} << (kCoreBits + static_cast<int>(f))) {}
     //! Union.
-    constexpr FieldMask operator|(FieldMask o) const { return FieldMask(_bits | o._bits); }
+    constexpr FieldMask unite(FieldMask o) const { return FieldMask(_bits | o._bits); }
     //! Whether every field of `o` is in this mask.
     constexpr bool has(FieldMask o) const { return (_bits & o._bits) == o._bits; }
-    //! Raw bits (for logging).
-    constexpr std::uint32_t bits() const { return _bits; }
 
 private:
-    constexpr explicit FieldMask(std::uint32_t bits) : _bits(bits) {}
-    std::uint32_t _bits = 0;
+    static constexpr int kCoreBits = 5;
+    static_assert(kCoreBits + kFieldCount <= 64, "FieldMask holds at most 59 optional fields");
+    constexpr explicit FieldMask(std::uint64_t bits) : _bits(bits) {}
+    std::uint64_t _bits = 0;
 };
 
-//! Union of two field bits.
-constexpr FieldMask operator|(FieldBit a, FieldBit b) {
-    return FieldMask(a) | FieldMask(b);
+//! Union of masks.
+constexpr FieldMask operator|(FieldMask a, FieldMask b) {
+    return a.unite(b);
 }
-
-//! The bit of an optional scalar field.
-constexpr FieldBit bitOf(ScalarField f) {
-    switch (f) {
-    case ScalarField::InternalEnergy:
-        return FieldBit::InternalEnergy;
-    case ScalarField::Density:
-        return FieldBit::Density;
-    default:
-        return FieldBit::Pressure;
-    }
+// With only enumerations as operands the language considers only overloads that take those
+// enumeration types, so each pairing is spelled out.
+//! Union of two core fields.
+constexpr FieldMask operator|(FieldBit a, FieldBit b) {
+    return FieldMask(a).unite(b);
+}
+//! Union of a core and an optional field.
+constexpr FieldMask operator|(FieldBit a, Field b) {
+    return FieldMask(a).unite(b);
+}
+//! Union of an optional and a core field.
+constexpr FieldMask operator|(Field a, FieldBit b) {
+    return FieldMask(a).unite(b);
+}
+//! Union of two optional fields.
+constexpr FieldMask operator|(Field a, Field b) {
+    return FieldMask(a).unite(b);
 }
 
 //! Fields every particle carries.

@@ -4,6 +4,7 @@
 #include "core/CopyRow.hpp"
 
 #include <stdexcept>
+#include <string>
 
 namespace billow {
 
@@ -26,49 +27,41 @@ void permuteRows(View& view, const IndexView<>& order, Index n) {
 
 } // namespace Impl
 
-std::string fieldName(ScalarField f) {
-    switch (f) {
-    case ScalarField::InternalEnergy:
-        return "InternalEnergy";
-    case ScalarField::Density:
-        return "Density";
-    case ScalarField::Pressure:
-        return "Pressure";
-    default:
-        return "?";
-    }
-}
-
 template <int Dim>
 ParticleSet<Dim>::ParticleSet(Index n_local, FieldMask fields)
     : _n_local(n_local), _fields(fields | kCoreFields) {
-    allocate(n_local);
+    x = VectorView<Dim>("billow::x", n_local);
+    v = VectorView<Dim>("billow::v", n_local);
+    m = ScalarView<>("billow::m", n_local);
+    h = ScalarView<>("billow::h", n_local);
+    id = Kokkos::View<ParticleId*, MemSpace>("billow::id", n_local);
+    for (int k = 0; k < kFieldCount; ++k) {
+        const auto f = static_cast<Field>(k);
+        if (!has(f))
+            continue;
+        const std::string label = std::string("billow::") + nameOf(f);
+        switch (kindOf(f)) {
+        case FieldKind::Scalar:
+            _scalars[k] = ScalarView<>(label, n_local);
+            break;
+        case FieldKind::Vector:
+            _vectors[k] = VectorView<Dim>(label, n_local);
+            break;
+        case FieldKind::Tensor:
+            _tensors[k] = TensorView<Dim>(label, n_local);
+            break;
+        case FieldKind::Integer:
+            _integers[k] = IntegerView<>(label, n_local);
+            break;
+        }
+    }
+    _capacity = n_local;
 }
 
 template <int Dim>
 void ParticleSet<Dim>::allocate(Index capacity) {
     _capacity = capacity;
-    if (!x.is_allocated()) {
-        x = VectorView<Dim>("billow::x", capacity);
-        v = VectorView<Dim>("billow::v", capacity);
-        m = ScalarView<>("billow::m", capacity);
-        h = ScalarView<>("billow::h", capacity);
-        id = Kokkos::View<ParticleId*, MemSpace>("billow::id", capacity);
-        for (int f = 0; f < static_cast<int>(ScalarField::Count); ++f) {
-            const auto field = static_cast<ScalarField>(f);
-            if (has(field))
-                _scalars[f] = ScalarView<>("billow::" + fieldName(field), capacity);
-        }
-        return;
-    }
-    Kokkos::resize(x, capacity);
-    Kokkos::resize(v, capacity);
-    Kokkos::resize(m, capacity);
-    Kokkos::resize(h, capacity);
-    Kokkos::resize(id, capacity);
-    for (auto& s : _scalars)
-        if (s.is_allocated())
-            Kokkos::resize(s, capacity);
+    forEachView([&](auto& view, FieldMask) { Kokkos::resize(view, capacity); });
 }
 
 template <int Dim>
@@ -81,22 +74,42 @@ void ParticleSet<Dim>::resizeGhosts(Index n_ghost) {
 
 template <int Dim>
 void ParticleSet<Dim>::permuteLocal(const IndexView<>& order) {
-    Impl::permuteRows(x, order, _n_local);
-    Impl::permuteRows(v, order, _n_local);
-    Impl::permuteRows(m, order, _n_local);
-    Impl::permuteRows(h, order, _n_local);
-    Impl::permuteRows(id, order, _n_local);
-    for (auto& s : _scalars)
-        if (s.is_allocated())
-            Impl::permuteRows(s, order, _n_local);
+    const Index n = _n_local;
+    forEachView([&](auto& view, FieldMask) { Impl::permuteRows(view, order, n); });
     _n_ghost = 0;
 }
 
 template <int Dim>
-const ScalarView<>& ParticleSet<Dim>::scalar(ScalarField f) const {
+void ParticleSet<Dim>::check(Field f, FieldKind kind) const {
     if (!has(f))
-        throw std::logic_error("billow: field " + fieldName(f) + " was not allocated");
+        throw std::logic_error(std::string("billow: field ") + nameOf(f) + " was not allocated");
+    if (kindOf(f) != kind)
+        throw std::logic_error(std::string("billow: field ") + nameOf(f) +
+                               " is accessed as the wrong kind");
+}
+
+template <int Dim>
+const ScalarView<>& ParticleSet<Dim>::scalar(Field f) const {
+    check(f, FieldKind::Scalar);
     return _scalars[static_cast<int>(f)];
+}
+
+template <int Dim>
+const VectorView<Dim>& ParticleSet<Dim>::vector(Field f) const {
+    check(f, FieldKind::Vector);
+    return _vectors[static_cast<int>(f)];
+}
+
+template <int Dim>
+const TensorView<Dim>& ParticleSet<Dim>::tensor(Field f) const {
+    check(f, FieldKind::Tensor);
+    return _tensors[static_cast<int>(f)];
+}
+
+template <int Dim>
+const IntegerView<>& ParticleSet<Dim>::integer(Field f) const {
+    check(f, FieldKind::Integer);
+    return _integers[static_cast<int>(f)];
 }
 
 template class ParticleSet<1>;

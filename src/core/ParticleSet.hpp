@@ -9,9 +9,15 @@
 #include "core/Types.hpp"
 
 #include <array>
-#include <string>
 
 namespace billow {
+
+//! Dim x Dim doubles per particle (gradients, matrices).
+template <int Dim, class Space = MemSpace>
+using TensorView = Kokkos::View<double* [Dim][Dim], Space>;
+//! One int per particle (time bins, flags).
+template <class Space = MemSpace>
+using IntegerView = Kokkos::View<int*, Space>;
 
 //! Structure of arrays for one particle species in Dim dimensions.
 template <int Dim>
@@ -29,7 +35,7 @@ public:
     //! Fields this set holds.
     FieldMask fields() const { return _fields; }
     //! Whether an optional field is allocated.
-    bool has(ScalarField f) const { return _fields.has(bitOf(f)); }
+    bool has(Field f) const { return _fields.has(f); }
 
     //! Sets the number of ghosts, growing storage (and keeping local data) when needed.
     void resizeGhosts(Index n_ghost);
@@ -47,20 +53,58 @@ public:
     //! Global IDs.
     Kokkos::View<ParticleId*, MemSpace> id;
 
-    //! An optional scalar field; throws std::logic_error if the scene did not allocate it.
-    const ScalarView<>& scalar(ScalarField f) const;
+    //! An optional scalar field; these throw std::logic_error if the field was not allocated
+    //! or is of another kind.
+    const ScalarView<>& scalar(Field f) const;
+    //! An optional vector field.
+    const VectorView<Dim>& vector(Field f) const;
+    //! An optional tensor field.
+    const TensorView<Dim>& tensor(Field f) const;
+    //! An optional integer field.
+    const IntegerView<>& integer(Field f) const;
+
+    //! Calls `visit(view, bit)` for every allocated View (core and optional), with the mask
+    //! bit that names it: the one loop behind growth, reordering and ghost copies.
+    template <class Visit>
+    void forEachView(const Visit& visit) {
+        visit(x, FieldMask(FieldBit::Position));
+        visit(v, FieldMask(FieldBit::Velocity));
+        visit(m, FieldMask(FieldBit::Mass));
+        visit(h, FieldMask(FieldBit::SmoothingLength));
+        visit(id, FieldMask(FieldBit::Id));
+        for (int k = 0; k < kFieldCount; ++k) {
+            const auto f = static_cast<Field>(k);
+            if (!has(f))
+                continue;
+            switch (kindOf(f)) {
+            case FieldKind::Scalar:
+                visit(_scalars[k], FieldMask(f));
+                break;
+            case FieldKind::Vector:
+                visit(_vectors[k], FieldMask(f));
+                break;
+            case FieldKind::Tensor:
+                visit(_tensors[k], FieldMask(f));
+                break;
+            case FieldKind::Integer:
+                visit(_integers[k], FieldMask(f));
+                break;
+            }
+        }
+    }
 
 private:
     void allocate(Index capacity);
+    void check(Field f, FieldKind kind) const;
 
     Index _n_local = 0;
     Index _n_ghost = 0;
     Index _capacity = 0;
     FieldMask _fields;
-    std::array<ScalarView<>, static_cast<int>(ScalarField::Count)> _scalars;
+    std::array<ScalarView<>, kFieldCount> _scalars;
+    std::array<VectorView<Dim>, kFieldCount> _vectors;
+    std::array<TensorView<Dim>, kFieldCount> _tensors;
+    std::array<IntegerView<>, kFieldCount> _integers;
 };
-
-//! Human-readable field name (for snapshots and errors).
-std::string fieldName(ScalarField f);
 
 } // namespace billow

@@ -24,19 +24,18 @@ struct DensityScheme {
 
     //! Fields this scheme allocates.
     static FieldMask fields() {
-        return kCoreFields | FieldBit::InternalEnergy | FieldBit::Density | FieldBit::Pressure;
+        return kCoreFields | Field::InternalEnergy | Field::Density | Field::Pressure;
     }
 
     //! Evaluates the passes for the current positions.
     static void computeHydro(HydroDriver<dim>& driver, double gamma) {
         auto& p = driver.particles();
-        const kernels::DensitySumPass<Kernel, MemSpace> density{
-            p.m,
-            p.h,
-            p.scalar(ScalarField::InternalEnergy),
-            p.scalar(ScalarField::Density),
-            p.scalar(ScalarField::Pressure),
-            gamma};
+        const kernels::DensitySumPass<Kernel, MemSpace> density{p.m,
+                                                                p.h,
+                                                                p.scalar(Field::InternalEnergy),
+                                                                p.scalar(Field::Density),
+                                                                p.scalar(Field::Pressure),
+                                                                gamma};
         driver.pass("billow::DensityScheme::density", FieldBit::Mass, density);
     }
 

@@ -50,6 +50,29 @@ kernels::Vec<Dim> extremum(const VectorView<Dim>& x, Index n, bool upper) {
     return e;
 }
 
+// Rows [0, n) of a View of rank 1, 2 or 3 as a row-major host array with 1, 3 or 9 columns
+// (Gadget's layout: vectors always have 3 components, unused ones zero).
+template <class View>
+io::Dataset hostColumns(const char* name, const View& view, Index n) {
+    const auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), view);
+    constexpr int rank = View::rank;
+    const int columns = rank == 1 ? 1 : (rank == 2 ? 3 : 9);
+    io::Dataset out{name, columns, std::vector<double>(static_cast<std::size_t>(n) * columns, 0.0)};
+    for (Index i = 0; i < n; ++i) {
+        if constexpr (rank == 1) {
+            out.data[i] = static_cast<double>(host(i));
+        } else if constexpr (rank == 2) {
+            for (std::size_t d = 0; d < host.extent(1); ++d)
+                out.data[3 * i + d] = host(i, d);
+        } else {
+            for (std::size_t d = 0; d < host.extent(1); ++d)
+                for (std::size_t e = 0; e < host.extent(2); ++e)
+                    out.data[9 * i + 3 * d + e] = host(i, d, e);
+        }
+    }
+    return out;
+}
+
 } // namespace Impl
 
 template <int Dim>
@@ -59,14 +82,8 @@ void HydroDriver<Dim>::rebuildNeighbors() {
     if (_box.periodic)
         Impl::wrapPositions<Dim>(_particles.x, n, _box);
 
-    double h_max = 0.0;
-    const auto h = _particles.h;
-    Kokkos::parallel_reduce(
-        "billow::HydroDriver::hmax", Kokkos::RangePolicy<ExecSpace>(0, n),
-        KOKKOS_LAMBDA(const Index i, double& m) { m = h(i) > m ? h(i) : m; },
-        Kokkos::Max<double>(h_max));
     const double factor = 2.0 * (1.0 + _skin);
-    const double width = factor * h_max;
+    const double width = searchWidth();
 
     // Locals in cell order first, so that neighbours sit close in memory.
     kernels::Vec<Dim> lo, hi;
@@ -94,6 +111,20 @@ void HydroDriver<Dim>::rebuildNeighbors() {
     ScalarView<> radius("billow::HydroDriver::radius", total);
     Impl::searchRadius<Dim>(_particles.h, radius, total, factor);
     _neighbors = buildNeighborList<Dim>(_particles.x, radius, n, total, grid, _criterion);
+}
+
+template <int Dim>
+double HydroDriver<Dim>::searchWidth() const {
+    const Index n = _particles.nLocal();
+    if (n == 0) // an empty rank has nothing to search for
+        return 0.0;
+    double h_max = 0.0;
+    const auto h = _particles.h;
+    Kokkos::parallel_reduce(
+        "billow::HydroDriver::hmax", Kokkos::RangePolicy<ExecSpace>(0, n),
+        KOKKOS_LAMBDA(const Index i, double& m) { m = h(i) > m ? h(i) : m; },
+        Kokkos::Max<double>(h_max));
+    return 2.0 * (1.0 + _skin) * h_max;
 }
 
 template <int Dim>
@@ -139,8 +170,8 @@ template <int Dim>
 Totals HydroDriver<Dim>::totals() const {
     const auto m = _particles.m;
     const auto v = _particles.v;
-    const bool has_u = _particles.has(ScalarField::InternalEnergy);
-    const auto u = has_u ? _particles.scalar(ScalarField::InternalEnergy) : ScalarView<>();
+    const bool has_u = _particles.has(Field::InternalEnergy);
+    const auto u = has_u ? _particles.scalar(Field::InternalEnergy) : ScalarView<>();
     const auto sums = deterministicSum<3 + Dim>(
         "billow::HydroDriver::totals", _particles.nLocal(),
         KOKKOS_LAMBDA(const Index i, double* s) {
@@ -186,20 +217,32 @@ io::ParticleData HydroDriver<Dim>::toHost(double time) const {
             p.velocities[3 * i + d] = v(i, d);
         }
         p.masses[i] = m(i);
-        p.smoothing_length[i] = h(i);
+        p.smoothing_length[i] = 2.0 * h(i); // files hold the support radius (Gadget, yt)
         p.ids[i] = id(i);
     }
-    for (int f = 0; f < static_cast<int>(ScalarField::Count); ++f) {
-        const auto field = static_cast<ScalarField>(f);
+    for (int k = 0; k < kFieldCount; ++k) {
+        const auto field = static_cast<Field>(k);
         if (!_particles.has(field))
             continue;
-        const auto s =
-            Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _particles.scalar(field));
-        std::vector<double> values(s.data(), s.data() + n);
-        if (field == ScalarField::InternalEnergy)
-            p.internal_energy = std::move(values);
+        io::Dataset data{nameOf(field), 1, {}};
+        switch (kindOf(field)) {
+        case FieldKind::Scalar:
+            data = Impl::hostColumns(nameOf(field), _particles.scalar(field), n);
+            break;
+        case FieldKind::Vector:
+            data = Impl::hostColumns(nameOf(field), _particles.vector(field), n);
+            break;
+        case FieldKind::Tensor:
+            data = Impl::hostColumns(nameOf(field), _particles.tensor(field), n);
+            break;
+        case FieldKind::Integer:
+            data = Impl::hostColumns(nameOf(field), _particles.integer(field), n);
+            break;
+        }
+        if (field == Field::InternalEnergy)
+            p.internal_energy = std::move(data.data);
         else
-            p.extra.push_back({fieldName(field), 1, std::move(values)});
+            p.extra.push_back(std::move(data));
     }
     if (p.internal_energy.empty())
         p.internal_energy.assign(n, 0.0);
@@ -222,7 +265,7 @@ ParticleSet<Dim> particlesFromHost(const io::ParticleData& data, FieldMask field
             v(i, d) = data.velocities[3 * i + d];
         }
         m(i) = data.masses[i];
-        h(i) = data.smoothing_length.empty() ? default_h : data.smoothing_length[i];
+        h(i) = data.smoothing_length.empty() ? default_h : 0.5 * data.smoothing_length[i];
         id(i) = data.ids[i];
     }
     Kokkos::deep_copy(p.x, x);
@@ -230,11 +273,11 @@ ParticleSet<Dim> particlesFromHost(const io::ParticleData& data, FieldMask field
     Kokkos::deep_copy(p.m, m);
     Kokkos::deep_copy(p.h, h);
     Kokkos::deep_copy(p.id, id);
-    if (p.has(ScalarField::InternalEnergy)) {
-        auto u = Kokkos::create_mirror_view(p.scalar(ScalarField::InternalEnergy));
+    if (p.has(Field::InternalEnergy)) {
+        auto u = Kokkos::create_mirror_view(p.scalar(Field::InternalEnergy));
         for (Index i = 0; i < n; ++i)
             u(i) = data.internal_energy[i];
-        Kokkos::deep_copy(p.scalar(ScalarField::InternalEnergy), u);
+        Kokkos::deep_copy(p.scalar(Field::InternalEnergy), u);
     }
     return p;
 }

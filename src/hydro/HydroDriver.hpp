@@ -61,6 +61,8 @@ public:
         ExecSpace().fence();
     }
 
+    //! Halo width and neighbour-search radius of the current h: 2 max(h) (1 + skin).
+    double searchWidth() const;
     //! Smallest h and largest |v| of the locals.
     std::array<double, 2> minHMaxSpeed() const;
     //! Mass, energies and momentum of the locals.

@@ -1,6 +1,7 @@
 //! \brief Deck loading, overrides and the strict section reader.
 #include "io/Deck.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -150,6 +151,22 @@ void Deck::applyOverride(const std::string& assignment) {
         parent.reset(child);
     }
     parent[parts.back()] = value;
+    _overrides.push_back(assignment.substr(0, eq));
+}
+
+void Deck::setResolved(const std::string& dotted_key, double value) {
+    auto parts = splitDots(dotted_key);
+    const std::string key = parts.back();
+    parts.pop_back();
+    YAML::Node target = descendCreating(_resolved, parts);
+    target[key] = resolvedNode(value);
+}
+
+bool Deck::overridden(const std::string& dotted_key) const {
+    for (const auto& o : _overrides)
+        if (dotted_key == o || dotted_key.rfind(o + ".", 0) == 0)
+            return true;
+    return false;
 }
 
 std::string Deck::resolvedText() const {
@@ -198,8 +215,11 @@ bool SectionReader::has(const std::string& key) const {
 void SectionReader::fail(const std::string& key, const std::string& expected) const {
     const YAML::Node& node = _node;
     const YAML::Node value = node[key];
-    throw InputError(_deck.where(value ? value : _node) + "key '" + _path + "." + key +
-                     "': expected " + expected);
+    const std::string dotted = _path + "." + key;
+    // A value from --set has no line in the file: name the option instead.
+    const std::string where = _deck.overridden(dotted) ? _deck.name() + ": --set " + dotted + ": "
+                                                       : _deck.where(value ? value : _node);
+    throw InputError(where + "key '" + dotted + "': expected " + expected);
 }
 
 template <class T>
@@ -270,16 +290,19 @@ SectionReader SectionReader::section(const std::string& key, bool required) {
 }
 
 void SectionReader::finish() const {
+    std::vector<std::string> seen;
     for (const auto& entry : _node) {
+        if (!entry.first.IsScalar())
+            throw InputError(_deck.where(entry.first) + "keys of '" + _path +
+                             "' must be plain names");
         const std::string key = entry.first.as<std::string>();
-        bool known = false;
-        for (const auto& r : _read)
-            known = known || r == key;
-        if (!known) {
-            std::vector<std::string> allowed(_read.begin(), _read.end());
+        if (std::find(seen.begin(), seen.end(), key) != seen.end())
+            throw InputError(_deck.where(entry.first) + "key '" + _path + "." + key +
+                             "' appears twice");
+        seen.push_back(key);
+        if (std::find(_read.begin(), _read.end(), key) == _read.end())
             throw InputError(_deck.where(entry.first) + "unknown key '" + _path + "." + key +
-                             "'; allowed here: " + joinAllowed(allowed));
-        }
+                             "'; allowed here: " + joinAllowed(_read));
     }
 }
 

@@ -34,6 +34,8 @@ public:
     YAML::Node& resolved() { return _resolved; }
     //! Every value read, defaults included, by section.
     const YAML::Node& resolved() const { return _resolved; }
+    //! Records a value decided after reading (e.g. time.begin from the IC file's Time).
+    void setResolved(const std::string& dotted_key, double value);
     //! The resolved deck as YAML text.
     std::string resolvedText() const;
     //! The resolved deck with one line per section (flow style), for the start-of-run log.
@@ -41,12 +43,15 @@ public:
 
     //! "file:line: " for a node, or "file: " when the node has no position.
     std::string where(const YAML::Node& node) const;
+    //! Whether the dotted key (or a section above it) was set with --set.
+    bool overridden(const std::string& dotted_key) const;
 
 private:
     Deck(YAML::Node root, std::string name);
     YAML::Node _root;
     YAML::Node _resolved;
     std::string _name;
+    std::vector<std::string> _overrides;
 };
 
 //! Reads one (possibly nested) section of a deck with full validation.

@@ -87,6 +87,7 @@ ParticleData readInitialConditions(const std::string& path, int dimension) {
 
     ParticleData p;
     p.dimension = dimension;
+    std::vector<double> num_part, high_word, mass_table;
     if (h5::exists(file.id(), "Header")) {
         h5::Handle header(H5Gopen2(file.id(), "Header", H5P_DEFAULT), H5Gclose);
         const auto dim = h5::readAttribute(header.id(), "Dimension");
@@ -99,6 +100,13 @@ ParticleData readInitialConditions(const std::string& path, int dimension) {
             box = h5::readAttribute(header.id(), "BoxSize");
         if (box.size() == 1)
             box.assign(dimension, box[0]);
+        for (double L : box)
+            if (!std::isfinite(L) || L < 0.0)
+                throw InputError(path + ": /Header BoxSize has the value " + std::to_string(L) +
+                                 ", expected positive lengths");
+        // Gadget writes BoxSize = 0 for open boxes: no box, the deck must give one.
+        if (!box.empty() && box[0] == 0.0)
+            box.clear();
         if (!box.empty()) {
             if (static_cast<int>(box.size()) < dimension)
                 throw InputError(path + ": /Header BoxSize has " + std::to_string(box.size()) +
@@ -108,6 +116,9 @@ ParticleData readInitialConditions(const std::string& path, int dimension) {
         }
         const auto time = h5::readAttribute(header.id(), "Time");
         p.time = time.empty() ? 0.0 : time[0];
+        num_part = h5::readAttribute(header.id(), "NumPart_Total");
+        high_word = h5::readAttribute(header.id(), "NumPart_Total_HighWord");
+        mass_table = h5::readAttribute(header.id(), "MassTable");
     }
 
     const auto coord_shape = h5::datasetShape(gas.id(), "Coordinates");
@@ -116,7 +127,17 @@ ParticleData readInitialConditions(const std::string& path, int dimension) {
                          shapeText(coord_shape) + ", expected N x 3");
     const std::size_t n = coord_shape[0];
     readColumns(gas.id(), path, "Coordinates", n, 3, p.coordinates);
-    readColumns(gas.id(), path, "Masses", n, 1, p.masses);
+    if (!num_part.empty()) {
+        const double total = num_part[0] + (high_word.empty() ? 0.0 : high_word[0] * 4294967296.0);
+        if (total != static_cast<double>(n))
+            throw InputError(path + ": /Header NumPart_Total[0] is " + std::to_string(long(total)) +
+                             " but /PartType0/Coordinates has " + std::to_string(n) + " rows");
+    }
+    // Gadget files may give one mass for all gas particles in MassTable[0] instead.
+    if (!h5::exists(gas.id(), "Masses") && !mass_table.empty() && mass_table[0] > 0.0)
+        p.masses.assign(n, mass_table[0]);
+    else
+        readColumns(gas.id(), path, "Masses", n, 1, p.masses);
     readColumns(gas.id(), path, "InternalEnergy", n, 1, p.internal_energy);
     if (h5::exists(gas.id(), "Velocities"))
         readColumns(gas.id(), path, "Velocities", n, 3, p.velocities);

@@ -45,6 +45,8 @@ SceneParams SceneParams::read(Deck& deck) {
                                        "'file' or 'generator'");
     if (ic.has("file")) {
         p.ic_file = ic.get<std::string>("file", "");
+        if (p.ic_file.empty())
+            ic.fail("file", "the path of an HDF5 initial-conditions file");
         ic.finish();
     } else {
         p.generator = ic.choice("generator", "", generatorNames());
@@ -73,6 +75,7 @@ HydroParams HydroParams::read(Deck& deck) {
 TimeParams TimeParams::read(Deck& deck) {
     TimeParams p;
     SectionReader r(deck, "time");
+    p.begin_given = r.has("begin");
     p.begin = r.get("begin", p.begin);
     p.end = r.get("end", p.end);
     if (p.end < p.begin)
@@ -107,6 +110,8 @@ OutputParams OutputParams::read(Deck& deck) {
 RunConfig RunConfig::read(Deck& deck) {
     static const std::vector<std::string> sections{"scene", "hydro", "time", "output"};
     for (const auto& entry : deck.root()) {
+        if (!entry.first.IsScalar())
+            throw InputError(deck.where(entry.first) + "section names must be plain names");
         const std::string name = entry.first.as<std::string>();
         bool known = false;
         for (const auto& s : sections)

@@ -34,10 +34,11 @@ struct HydroParams {
 
 //! `time:` integration span and step control.
 struct TimeParams {
-    double begin = 0.0;    //!< start time (the IC file's Time when read from a file)
-    double end = 0.0;      //!< end time
-    double courant = 0.15; //!< Courant factor
-    int max_steps = 0;     //!< stop after this many steps (0: no limit)
+    double begin = 0.0;       //!< start time (default: the IC file's Time, else 0)
+    bool begin_given = false; //!< whether the deck set time.begin
+    double end = 0.0;         //!< end time
+    double courant = 0.15;    //!< Courant factor
+    int max_steps = 0;        //!< stop after this many steps (0: no limit)
 
     //! Reads `time`.
     static TimeParams read(Deck& deck);

@@ -24,7 +24,7 @@ struct ParticleData {
     std::vector<double> velocities;       //!< N x 3
     std::vector<double> masses;           //!< N
     std::vector<double> internal_energy;  //!< N, specific internal energy u
-    std::vector<double> smoothing_length; //!< N, or empty to derive from the neighbour number
+    std::vector<double> smoothing_length; //!< N kernel support radii (2h), or empty to derive
     std::vector<std::int64_t> ids;        //!< N
     std::vector<Dataset> extra;           //!< scheme fields (Density, Pressure, ...)
 

@@ -4,6 +4,10 @@
 #include "Macros.hpp"
 #include "linalg/Vec.hpp"
 
+#include <algorithm>
+#include <climits>
+#include <cmath>
+
 namespace billow {
 
 //! Cell geometry over [lo, hi) per dimension. Positions outside are clamped to the edge cells;
@@ -23,16 +27,19 @@ struct CellGrid {
                          long max_cells, int per_radius = 2) {
         const double min_size = radius / per_radius;
         CellGrid g;
-        long total = 1;
+        // Counts in double first: extent / size can exceed any integer type for tiny radii.
+        double total = 1.0;
         for (int d = 0; d < Dim; ++d) {
             const double extent = hi[d] - lo[d];
-            long nd = min_size > 0.0 ? static_cast<long>(extent / min_size) : 1;
-            g.n[d] = static_cast<int>(nd < 1 ? 1 : nd);
-            total *= g.n[d];
+            const double cap = std::min(double(max_cells), double(INT_MAX));
+            double nd = min_size > 0.0 ? std::floor(extent / min_size) : 1.0;
+            nd = !(nd >= 1.0) ? 1.0 : (nd > cap ? cap : nd); // NaN becomes 1
+            g.n[d] = static_cast<int>(nd);
+            total *= nd;
         }
         // Too many cells (tiny radii) waste memory; coarsen uniformly until under the cap.
         while (total > max_cells) {
-            total = 1;
+            total = 1.0;
             for (int d = 0; d < Dim; ++d) {
                 g.n[d] = g.n[d] > 1 ? (g.n[d] + 1) / 2 : 1;
                 total *= g.n[d];
@@ -62,8 +69,8 @@ struct CellGrid {
         const double s = (x - lo[d]) * inv_size[d];
         if (!(s >= 0.0)) // also catches NaN
             return 0;
-        const int c = static_cast<int>(s);
-        return c >= n[d] ? n[d] - 1 : c;
+        // Compare before converting: a far-away (or infinite) s does not fit in an int.
+        return s >= n[d] ? n[d] - 1 : static_cast<int>(s);
     }
 
     //! Linear cell index from per-dimension coordinates (x fastest).

@@ -45,6 +45,19 @@ expect_error bad_spacing "bad_spacing.yaml" "scene.initial_conditions.spacing" "
 good missing_ic | sed 's/{generator: lattice, spacing: 0.125}/{file: nowhere.hdf5}/' > missing_ic.yaml
 expect_error missing_ic "nowhere.hdf5" "missing or not an HDF5 file"
 
+good too_wide | sed 's/neighbours: 20/neighbours: 2000/' > too_wide.yaml
+expect_error too_wide "too_wide.yaml" "exceeds the periodic box length" "hydro.neighbours"
+
+good duplicate | sed 's/^time: {end: 0.1}/time: {end: 0.1, end: 0.2}/' > duplicate.yaml
+expect_error duplicate "duplicate.yaml:6:" "time.end' appears twice"
+
+good override > override.yaml
+set +e
+"$billow" run override.yaml --set time.courant=2 >/dev/null 2>stderr.txt; code=$?
+set -e
+[ "$code" -eq 2 ] || fail "bad --set value: exit $code"
+grep -qF -- "--set time.courant" stderr.txt || fail "bad --set value not named: $(cat stderr.txt)"
+
 # IC files with a wrong shape and with a NaN, written by h5py as a user's script would.
 /usr/bin/python3 - <<'PY'
 import h5py, numpy as np
@@ -60,12 +73,23 @@ def write(path, coords, masses):
 n = 16
 write("shape.hdf5", np.zeros((n, 2)), np.ones(n))
 m = np.ones(n); m[3] = np.nan
-write("nan.hdf5", np.random.default_rng(1).uniform(0, 2, (n, 3)) * [1, 1, 0], m)
+pos = np.random.default_rng(1).uniform(0, 2, (n, 3)) * [1, 1, 0]
+write("nan.hdf5", pos, m)
+write("badbox.hdf5", pos, np.ones(n))
+with h5py.File("badbox.hdf5", "a") as f:
+    f["Header"].attrs["BoxSize"] = -2.0
+write("dupid.hdf5", pos, np.ones(n))
+with h5py.File("dupid.hdf5", "a") as f:
+    f["PartType0/ParticleIDs"] = np.array([1] * 2 + list(range(3, n + 1)), dtype=np.uint64)
 PY
 good bad_shape | sed 's/{generator: lattice, spacing: 0.125}/{file: shape.hdf5}/' > bad_shape.yaml
 expect_error bad_shape "shape.hdf5" "Coordinates has shape 16 x 2, expected N x 3"
 good nan_ic | sed 's/{generator: lattice, spacing: 0.125}/{file: nan.hdf5}/' > nan_ic.yaml
 expect_error nan_ic "nan.hdf5" "Masses of particle 3"
+good bad_box | sed 's/{generator: lattice, spacing: 0.125}/{file: badbox.hdf5}/' > bad_box.yaml
+expect_error bad_box "badbox.hdf5" "BoxSize" "expected positive lengths"
+good dup_ids | sed 's/{generator: lattice, spacing: 0.125}/{file: dupid.hdf5}/' > dup_ids.yaml
+expect_error dup_ids "dupid.hdf5" "ParticleIDs are not unique"
 
 set +e
 "$billow" run good.yaml --set >/dev/null 2>stderr.txt; code=$?

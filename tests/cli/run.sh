@@ -27,9 +27,14 @@ for k in 0000 0001 0002; do
         fail "snapshot_$k particle data differ between 1 and 2 threads"
 done
 # A snapshot is a valid IC file: restart from it with the same deck.
+# Without time.begin the run continues at the snapshot's Time (1.0).
 "$billow" run "${small[@]}" --set output.directory=again \
-    --set "scene.initial_conditions={file: one/snapshot_0002.hdf5}" --set time.begin=1.0 \
+    --set "scene.initial_conditions={file: one/snapshot_0002.hdf5}" \
     --set time.end=1.5 > again.log || fail "snapshot rejected as IC: $(cat again.log)"
+grep -qE "^  begin: 1$" again/run.yaml || fail "restart did not start at the snapshot time: $(grep begin again/run.yaml)"
+cmp -s <(h5dump -d /PartType0/SmoothingLength one/snapshot_0002.hdf5 | tail -n +3) \
+    <(h5dump -d /PartType0/SmoothingLength again/snapshot_0000.hdf5 | tail -n +3) ||
+    fail "SmoothingLength changed through a snapshot -> IC round trip"
 
 # A SWIFT makeIC.py-style file: vector BoxSize, float32 fields, uint64 IDs, extra attributes.
 /usr/bin/python3 - <<'PY'

@@ -70,9 +70,9 @@ void checkFreeStreaming(int cells, double n_ngb) {
         driver.rebuildNeighbors();
         Scheme::computeHydro(driver, 5.0 / 3.0);
         const auto rho = Kokkos::create_mirror_view_and_copy(
-            Kokkos::HostSpace(), driver.particles().scalar(ScalarField::Density));
+            Kokkos::HostSpace(), driver.particles().scalar(Field::Density));
         const auto P = Kokkos::create_mirror_view_and_copy(
-            Kokkos::HostSpace(), driver.particles().scalar(ScalarField::Pressure));
+            Kokkos::HostSpace(), driver.particles().scalar(Field::Pressure));
         for (Index i = 0; i < driver.particles().nLocal(); ++i) {
             // Round-off only: positions carry ~1e-16 relative error after drifting and wrapping.
             ASSERT_NEAR(rho(i), expected, 1e-12 * expected) << "step " << step << " i " << i;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace {
 
 using namespace billow;
@@ -29,7 +31,8 @@ void checkCellSort(test::Layout layout) {
             ++seen[i];
             int coords[Dim];
             for (int d = 0; d < Dim; ++d)
-                coords[d] = static_cast<int>(x(i, d) / 10.0 * grid.n[d]);
+                coords[d] =
+                    std::min(grid.n[d] - 1, static_cast<int>((x(i, d) - 0.0) * (grid.n[d] / 10.0)));
             EXPECT_EQ(grid.linear(coords), c);
             if (k > offsets(c)) {
                 EXPECT_LT(sorted(k - 1), i);

@@ -88,6 +88,18 @@ TEST(Deck, StructuralErrors) {
     EXPECT_NE(both.find("exactly one of"), std::string::npos) << both;
 }
 
+TEST(Deck, DuplicateAndNonScalarKeysAreRejected) {
+    const std::string dup = errorOf(std::string(kGood) + "output: {directory: a, directory: b}\n");
+    EXPECT_NE(dup.find("output.directory' appears twice"), std::string::npos) << dup;
+    const std::string seq = errorOf(std::string(kGood) + "output: {[a, b]: 1}\n");
+    EXPECT_NE(seq.find("must be plain names"), std::string::npos) << seq;
+}
+
+TEST(Deck, OverrideErrorsNameTheOption) {
+    const std::string e = errorOf(kGood, {"time.courant=-1"});
+    EXPECT_NE(e.find("--set time.courant"), std::string::npos) << e;
+}
+
 TEST(Deck, MissingFileIsAnInputError) {
     EXPECT_THROW(Deck::fromFile("/nonexistent/deck.yaml"), InputError);
 }
