@@ -1,8 +1,9 @@
-//! \brief Sums over particles that give the same bits on every back end and thread count.
+//! \brief Sums over particles that give the same bits on every CPU back end and thread count.
 //!
 //! Kokkos' parallel_reduce combines partial sums in an order that depends on the thread count.
 //! Here the particles are cut into fixed blocks, each block is summed in index order, and the
-//! block sums are added on the host in block order.
+//! block sums are added on the host in block order. On GPUs the order is the same too, but nvcc
+//! contracts a * b + c into fused multiply-adds by default, so CPU and GPU agree to round-off.
 #pragma once
 
 #include "core/Types.hpp"

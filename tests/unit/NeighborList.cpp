@@ -112,9 +112,6 @@ void checkAgainstBruteForce(const Scenario& s) {
     EXPECT_TRUE(found == expected);
 }
 
-const Scenario kRandomGather{
-    600, 10.0, 0.3, 0.6, test::Layout::Random, true, NeighborCriterion::Gather};
-
 TEST(NeighborList, MatchesBruteForce1dPeriodic) {
     checkAgainstBruteForce<1>(
         {300, 10.0, 0.2, 0.5, test::Layout::Random, true, NeighborCriterion::Gather});
@@ -152,7 +149,7 @@ TEST(NeighborList, MatchesBruteForceWithFewCells) {
 
 #if defined(KOKKOS_ENABLE_SERIAL) && defined(KOKKOS_ENABLE_OPENMP)
 TEST(NeighborList, SerialAndOpenMPAgreeExactly) {
-    const Scenario s = kRandomGather;
+    const Scenario s{600, 10.0, 0.3, 0.6, test::Layout::Random, true, NeighborCriterion::Gather};
     auto p_serial = test::makeParticles<3>(s.n, s.L, s.h_min, s.h_max, s.layout, 5);
     auto p_openmp = test::makeParticles<3>(s.n, s.L, s.h_min, s.h_max, s.layout, 5);
     Box<3> box{{{s.L, s.L, s.L}}, true};
