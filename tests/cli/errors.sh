@@ -30,6 +30,13 @@ expect_error() {
     [ ! -e "out_$name" ] || fail "$name: created its output directory"
 }
 
+# expect_ic_error NAME FILE FRAGMENT...: the good deck reading initial conditions from FILE fails.
+expect_ic_error() {
+    local name="$1" file="$2"; shift 2
+    good "$name" | sed "s/{generator: lattice, spacing: 0.125}/{file: $file}/" > "$name.yaml"
+    expect_error "$name" "$file" "$@"
+}
+
 good unknown_key | sed 's/^hydro: {/hydro: {kernal: x, /' > unknown_key.yaml
 expect_error unknown_key "unknown_key.yaml:5:" "hydro.kernal" "allowed here"
 
@@ -42,8 +49,7 @@ expect_error out_of_range "out_of_range.yaml:2:" "scene.dimension" "1, 2 or 3"
 good bad_spacing | sed 's/spacing: 0.125/spacing: 0.3/' > bad_spacing.yaml
 expect_error bad_spacing "bad_spacing.yaml" "scene.initial_conditions.spacing" "divides"
 
-good missing_ic | sed 's/{generator: lattice, spacing: 0.125}/{file: nowhere.hdf5}/' > missing_ic.yaml
-expect_error missing_ic "nowhere.hdf5" "missing or not an HDF5 file"
+expect_ic_error missing_ic nowhere.hdf5 "missing or not an HDF5 file"
 
 good too_wide | sed 's/neighbours: 20/neighbours: 2000/' > too_wide.yaml
 expect_error too_wide "too_wide.yaml" "exceeds the periodic box length" "hydro.neighbours"
@@ -82,14 +88,10 @@ write("dupid.hdf5", pos, np.ones(n))
 with h5py.File("dupid.hdf5", "a") as f:
     f["PartType0/ParticleIDs"] = np.array([1] * 2 + list(range(3, n + 1)), dtype=np.uint64)
 PY
-good bad_shape | sed 's/{generator: lattice, spacing: 0.125}/{file: shape.hdf5}/' > bad_shape.yaml
-expect_error bad_shape "shape.hdf5" "Coordinates has shape 16 x 2, expected N x 3"
-good nan_ic | sed 's/{generator: lattice, spacing: 0.125}/{file: nan.hdf5}/' > nan_ic.yaml
-expect_error nan_ic "nan.hdf5" "Masses of particle 3"
-good bad_box | sed 's/{generator: lattice, spacing: 0.125}/{file: badbox.hdf5}/' > bad_box.yaml
-expect_error bad_box "badbox.hdf5" "BoxSize" "expected positive lengths"
-good dup_ids | sed 's/{generator: lattice, spacing: 0.125}/{file: dupid.hdf5}/' > dup_ids.yaml
-expect_error dup_ids "dupid.hdf5" "ParticleIDs are not unique"
+expect_ic_error bad_shape shape.hdf5 "Coordinates has shape 16 x 2, expected N x 3"
+expect_ic_error nan_ic nan.hdf5 "Masses of particle 3"
+expect_ic_error bad_box badbox.hdf5 "BoxSize" "expected positive lengths"
+expect_ic_error dup_ids dupid.hdf5 "ParticleIDs are not unique"
 
 set +e
 "$billow" run good.yaml --set >/dev/null 2>stderr.txt; code=$?
