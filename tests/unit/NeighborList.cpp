@@ -6,7 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <iterator>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -64,8 +67,13 @@ std::vector<Pair> billowPairs(ParticleSet<Dim>& p, const Box<Dim>& box, const Sc
     return pairs;
 }
 
+// Pairs with r2 within this relative distance of R^2 may fall either way on a device whose
+// compiler fuses multiply-adds (nvcc's default): they are checked only on host back ends.
+constexpr double kBorderline = 1e-12;
+
 template <int Dim>
-std::vector<Pair> brutePairs(const ParticleSet<Dim>& p, const Scenario& s) {
+std::vector<Pair> brutePairs(const ParticleSet<Dim>& p, const Scenario& s,
+                             std::vector<Pair>& borderline) {
     const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.x);
     const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.h);
     int images = 1;
@@ -93,8 +101,11 @@ std::vector<Pair> brutePairs(const ParticleSet<Dim>& p, const Scenario& s) {
                     R = std::max(R, 2.0 * h(j));
                 if (r2 < R * R)
                     pairs.emplace_back(i, j, code);
+                if (std::abs(r2 - R * R) <= kBorderline * R * R)
+                    borderline.emplace_back(i, j, code);
             }
     std::sort(pairs.begin(), pairs.end());
+    std::sort(borderline.begin(), borderline.end());
     return pairs;
 }
 
@@ -105,11 +116,22 @@ void checkAgainstBruteForce(const Scenario& s) {
     for (int d = 0; d < Dim; ++d)
         box.length[d] = s.L;
     box.periodic = s.periodic;
-    const auto expected = brutePairs<Dim>(p, s);
+    std::vector<Pair> borderline;
+    const auto expected = brutePairs<Dim>(p, s, borderline);
     const auto found = billowPairs<Dim, ExecSpace>(p, box, s);
     ASSERT_GT(expected.size(), static_cast<std::size_t>(s.n)); // a meaningful test has pairs
-    EXPECT_EQ(found.size(), expected.size());
-    EXPECT_TRUE(found == expected);
+    std::vector<Pair> differ;
+    std::set_symmetric_difference(found.begin(), found.end(), expected.begin(), expected.end(),
+                                  std::back_inserter(differ));
+    if (std::is_same_v<MemSpace, Kokkos::HostSpace>) {
+        // Host back ends run the brute force's own arithmetic: the sets match exactly.
+        EXPECT_TRUE(differ.empty()) << differ.size() << " pairs differ";
+    } else {
+        for (const auto& pair : differ)
+            EXPECT_TRUE(std::binary_search(borderline.begin(), borderline.end(), pair))
+                << "pair (" << std::get<0>(pair) << ", " << std::get<1>(pair)
+                << ") differs and is not within round-off of the support radius";
+    }
 }
 
 TEST(NeighborList, MatchesBruteForce1dPeriodic) {
@@ -142,9 +164,22 @@ TEST(NeighborList, MatchesBruteForce1dOpen) {
         {400, 10.0, 0.1, 0.3, test::Layout::Random, false, NeighborCriterion::Gather});
 }
 TEST(NeighborList, MatchesBruteForceWithFewCells) {
-    // Support comparable to the box: a 1-3 cell grid, where a naive stencil visits cells twice.
+    // Support comparable to the box: a few-cell grid, where a naive stencil visits cells twice.
     checkAgainstBruteForce<2>(
         {200, 4.0, 0.8, 1.0, test::Layout::Random, true, NeighborCriterion::Symmetric});
+}
+TEST(NeighborList, MatchesBruteForceWithHaloWiderThanHalfTheBox) {
+    // 2h_max = 3.2 > L/2: particles see both images of a neighbour and images of themselves.
+    checkAgainstBruteForce<3>(
+        {300, 4.0, 1.0, 1.6, test::Layout::Random, true, NeighborCriterion::Symmetric});
+}
+TEST(NeighborList, MatchesBruteForce1dLatticePeriodic) {
+    checkAgainstBruteForce<1>(
+        {200, 10.0, 0.125, 0.125, test::Layout::Lattice, true, NeighborCriterion::Gather});
+}
+TEST(NeighborList, MatchesBruteForce2dLatticePeriodicMixedH) {
+    checkAgainstBruteForce<2>(
+        {900, 10.0, 0.35, 0.8, test::Layout::Lattice, true, NeighborCriterion::Symmetric});
 }
 
 #if defined(KOKKOS_ENABLE_SERIAL) && defined(KOKKOS_ENABLE_OPENMP)
