@@ -72,28 +72,40 @@ public:
         visit(m, FieldMask(FieldBit::Mass));
         visit(h, FieldMask(FieldBit::SmoothingLength));
         visit(id, FieldMask(FieldBit::Id));
+        visitOptional(*this, [&](auto& view, Field f) { visit(view, FieldMask(f)); });
+    }
+
+    //! Calls `visit(view, field)` for every allocated optional field, read-only.
+    template <class Visit>
+    void forEachOptionalView(const Visit& visit) const {
+        visitOptional(*this, visit);
+    }
+
+private:
+    // The kind switch shared by the const and non-const visitors.
+    template <class Self, class Visit>
+    static void visitOptional(Self& self, const Visit& visit) {
         for (int k = 0; k < kFieldCount; ++k) {
             const auto f = static_cast<Field>(k);
-            if (!has(f))
+            if (!self.has(f))
                 continue;
             switch (kindOf(f)) {
             case FieldKind::Scalar:
-                visit(_scalars[k], FieldMask(f));
+                visit(self._scalars[k], f);
                 break;
             case FieldKind::Vector:
-                visit(_vectors[k], FieldMask(f));
+                visit(self._vectors[k], f);
                 break;
             case FieldKind::Tensor:
-                visit(_tensors[k], FieldMask(f));
+                visit(self._tensors[k], f);
                 break;
             case FieldKind::Integer:
-                visit(_integers[k], FieldMask(f));
+                visit(self._integers[k], f);
                 break;
             }
         }
     }
 
-private:
     void allocate(Index capacity);
     void check(Field f, FieldKind kind) const;
 

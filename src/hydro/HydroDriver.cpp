@@ -82,7 +82,7 @@ void HydroDriver<Dim>::rebuildNeighbors() {
     if (_box.periodic)
         Impl::wrapPositions<Dim>(_particles.x, n, _box);
 
-    const double factor = 2.0 * (1.0 + _skin);
+    const double factor = searchFactor();
     const double width = searchWidth();
 
     // Locals in cell order first, so that neighbours sit close in memory.
@@ -124,7 +124,7 @@ double HydroDriver<Dim>::searchWidth() const {
         "billow::HydroDriver::hmax", Kokkos::RangePolicy<ExecSpace>(0, n),
         KOKKOS_LAMBDA(const Index i, double& m) { m = h(i) > m ? h(i) : m; },
         Kokkos::Max<double>(h_max));
-    return 2.0 * (1.0 + _skin) * h_max;
+    return searchFactor() * h_max;
 }
 
 template <int Dim>
@@ -220,30 +220,13 @@ io::ParticleData HydroDriver<Dim>::toHost(double time) const {
         p.smoothing_length[i] = 2.0 * h(i); // files hold the support radius (Gadget, yt)
         p.ids[i] = id(i);
     }
-    for (int k = 0; k < kFieldCount; ++k) {
-        const auto field = static_cast<Field>(k);
-        if (!_particles.has(field))
-            continue;
-        io::Dataset data{nameOf(field), 1, {}};
-        switch (kindOf(field)) {
-        case FieldKind::Scalar:
-            data = Impl::hostColumns(nameOf(field), _particles.scalar(field), n);
-            break;
-        case FieldKind::Vector:
-            data = Impl::hostColumns(nameOf(field), _particles.vector(field), n);
-            break;
-        case FieldKind::Tensor:
-            data = Impl::hostColumns(nameOf(field), _particles.tensor(field), n);
-            break;
-        case FieldKind::Integer:
-            data = Impl::hostColumns(nameOf(field), _particles.integer(field), n);
-            break;
-        }
+    _particles.forEachOptionalView([&](const auto& view, Field field) {
+        io::Dataset data = Impl::hostColumns(nameOf(field), view, n);
         if (field == Field::InternalEnergy)
             p.internal_energy = std::move(data.data);
         else
             p.extra.push_back(std::move(data));
-    }
+    });
     if (p.internal_energy.empty())
         p.internal_energy.assign(n, 0.0);
     return p;

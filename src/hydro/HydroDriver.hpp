@@ -71,6 +71,9 @@ public:
     io::ParticleData toHost(double time) const;
 
 private:
+    // Search radius per unit h: the support 2h widened by the skin.
+    double searchFactor() const { return 2.0 * (1.0 + _skin); }
+
     Box<Dim> _box;
     ParticleSet<Dim> _particles;
     double _skin;
