@@ -2,3 +2,5 @@
 find_package(benchmark REQUIRED)
 add_executable(billow_bench_neighbors NeighborBuild.cpp)
 target_link_libraries(billow_bench_neighbors PRIVATE billow::core benchmark::benchmark billow_warnings)
+add_executable(billow_bench_sph SphStep.cpp)
+target_link_libraries(billow_bench_sph PRIVATE billow::core benchmark::benchmark billow_warnings)

@@ -2,7 +2,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(billow_test_main STATIC support/KokkosMain.cpp)
+add_library(billow_test_main STATIC support/KokkosMain.cpp support/SceneRun.cpp)
+target_compile_definitions(billow_test_main PRIVATE BILLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(billow_test_main PUBLIC billow::core GTest::gtest billow_warnings)
 target_include_directories(billow_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -14,15 +15,26 @@ add_executable(billow_unit_tests
   unit/Halo.cpp
   unit/Deck.cpp
   unit/Snapshot.cpp
-  unit/Reduce.cpp)
+  unit/Reduce.cpp
+  unit/ExactRiemann.cpp
+  unit/SedovSolution.cpp)
 target_link_libraries(billow_unit_tests PRIVATE billow_test_main)
 gtest_discover_tests(billow_unit_tests PROPERTIES LABELS unit ENVIRONMENT OMP_PROC_BIND=false
                      DISCOVERY_TIMEOUT 60)
 
-add_executable(billow_physics_tests physics/FreeStreaming.cpp)
+add_executable(billow_physics_tests physics/FreeStreaming.cpp physics/BadState.cpp)
 target_link_libraries(billow_physics_tests PRIVATE billow_test_main)
 gtest_discover_tests(billow_physics_tests PROPERTIES LABELS physics ENVIRONMENT OMP_PROC_BIND=false
                      DISCOVERY_TIMEOUT 60)
+
+# Full runs against exact solutions (seconds to a minute each): release builds only.
+add_executable(billow_validation_tests physics/SodShockTube.cpp physics/SedovBlast.cpp
+               physics/GreshoVortex.cpp physics/PairingInstability.cpp)
+target_link_libraries(billow_validation_tests PRIVATE billow_test_main)
+# One at a time: each uses every core, and OpenMP teams sharing cores spin-wait each other
+# into slowdowns of 10x and more.
+gtest_discover_tests(billow_validation_tests PROPERTIES LABELS validation RUN_SERIAL TRUE
+                     ENVIRONMENT OMP_PROC_BIND=false DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli.errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TARGET_FILE:billow>)
 add_test(NAME cli.run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run.sh $<TARGET_FILE:billow>)
@@ -35,3 +47,5 @@ set_tests_properties(ecosystem.yt PROPERTIES LABELS ecosystem)
 # Documentation helper: the kernel table plotted by docs/plots/kernels.py.
 add_executable(billow_kernel_table support/KernelTable.cpp)
 target_link_libraries(billow_kernel_table PRIVATE billow::kernels billow_warnings)
+add_executable(billow_exact_profiles support/ExactProfiles.cpp)
+target_link_libraries(billow_exact_profiles PRIVATE billow::core billow_warnings)

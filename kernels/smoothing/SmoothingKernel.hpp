@@ -19,6 +19,13 @@ BILLOW_FUNCTION constexpr double unitBallVolume() {
     return Dim == 1 ? 2.0 : (Dim == 2 ? pi : 4.0 * pi / 3.0);
 }
 
+//! A kernel's value and derivatives at one (r, h).
+struct KernelValues {
+    double W;    //!< W(r, h)
+    double dWdr; //!< dW/dr
+    double dWdh; //!< dW/dh
+};
+
 //! Smoothing kernel of definition `Def` in `Dim` dimensions; all members are static.
 template <class Def, int Dim>
 struct SmoothingKernel {
@@ -63,6 +70,18 @@ struct SmoothingKernel {
             return 0.0;
         return -norm * inversePower(inv_H) *
                (Dim * Def::template w<Dim>(u) + u * Def::template dw<Dim>(u)) / h;
+    }
+
+    //! W, dW/dr and dW/dh at (r, h) from one evaluation of the shape (the pair loops' form).
+    BILLOW_FUNCTION static KernelValues values(double r, double h) {
+        const double inv_H = 1.0 / (support * h);
+        const double u = r * inv_H;
+        if (u >= 1.0)
+            return {0.0, 0.0, 0.0};
+        const double c = norm * inversePower(inv_H);
+        const double w = Def::template w<Dim>(u);
+        const double dw = Def::template dw<Dim>(u);
+        return {c * w, c * inv_H * dw, -c * (Dim * w + u * dw) / h};
     }
 
     //! Smoothing length whose support sphere holds `n_ngb` particles at number density `n`:

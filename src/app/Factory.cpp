@@ -91,8 +91,11 @@ PreparedRun prepareRun(io::Deck& deck) {
     run.config = io::RunConfig::read(deck);
     const io::ParticleData ics = loadInitialConditions(deck, run.config);
     const auto& c = run.config;
+    // Options that change a pass' pair body select a compiled variant of the scheme.
+    const std::string variant =
+        c.hydro.scheme + (c.conductivity.mode != "off" ? "+conduction" : "");
     for (const auto& entry : compiledSimulations())
-        if (c.hydro.scheme == entry.scheme && c.hydro.kernel == entry.kernel &&
+        if (variant == entry.scheme && c.hydro.kernel == entry.kernel &&
             c.scene.dimension == entry.dimension) {
             run.sim = entry.make(c, deck, ics);
             return run;

@@ -9,6 +9,7 @@
 #include "app/SimulationBase.hpp"
 #include "core/Reduce.hpp"
 #include "hydro/HydroDriver.hpp"
+#include "integrate/KickDriftKick.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/Deck.hpp"
 #include "io/Params.hpp"
@@ -31,8 +32,10 @@ public:
 
     //! Builds the particle state from validated host data.
     Simulation(const io::RunConfig& config, const io::Deck& deck, const io::ParticleData& ics)
-        : _config(config), _deck(deck), _driver(makeBox(ics), makeParticles(config, ics),
-                                                config.hydro.search_skin, Scheme::criterion) {
+        : _config(config), _deck(deck), _scheme(config),
+          _driver(makeBox(config, ics), makeParticles(config, _scheme.fields(), ics),
+                  config.hydro.search_skin, Scheme::criterion),
+          _integrator(_scheme, _driver, config.time) {
         checkSearchWidth();
     }
 
@@ -46,21 +49,22 @@ public:
     int run() override;
 
 private:
-    static Box<Dim> makeBox(const io::ParticleData& ics) {
+    static Box<Dim> makeBox(const io::RunConfig& config, const io::ParticleData& ics) {
         Box<Dim> box;
         for (int d = 0; d < Dim; ++d)
             box.length[d] = ics.box[d];
+        box.periodic = config.scene.periodic;
         return box;
     }
 
-    static ParticleSet<Dim> makeParticles(const io::RunConfig& config,
+    static ParticleSet<Dim> makeParticles(const io::RunConfig& config, FieldMask fields,
                                           const io::ParticleData& ics) {
         double volume = 1.0;
         for (int d = 0; d < Dim; ++d)
             volume *= ics.box[d];
         const double h =
             Scheme::KernelType::hForNeighbours(config.hydro.neighbours, ics.size() / volume);
-        ParticleSet<Dim> p = particlesFromHost<Dim>(ics, Scheme::fields(), h);
+        ParticleSet<Dim> p = particlesFromHost<Dim>(ics, fields, h);
         return p;
     }
 
@@ -82,13 +86,15 @@ private:
             }
     }
 
-    void writeSnapshot(double t);
+    void writeSnapshot(double t, const std::string& name = "");
     void recordDiagnostics(double t, long step, double dt);
     void writeDiagnostics() const;
 
     io::RunConfig _config;
     io::Deck _deck;
+    Scheme _scheme;
     HydroDriver<Dim> _driver;
+    KickDriftKick<Scheme> _integrator;
     int _snapshot_index = 0;
     std::string _diagnostics;
 };
@@ -124,7 +130,7 @@ std::string densitySummary(const HydroDriver<Dim>& driver) {
 } // namespace Impl
 
 template <class Scheme>
-void Simulation<Scheme>::writeSnapshot(double t) {
+void Simulation<Scheme>::writeSnapshot(double t, const std::string& name) {
     ScopedRegion region("billow::Simulation::snapshot");
     io::SnapshotMeta meta;
     meta.deck_yaml = _deck.resolvedText();
@@ -136,8 +142,8 @@ void Simulation<Scheme>::writeSnapshot(double t) {
                 section.first.as<std::string>() + "." + entry.first.as<std::string>(), value.str());
         }
     meta.code = buildInfo();
-    const auto path =
-        std::filesystem::path(_config.output.directory) / io::snapshotName(_snapshot_index++);
+    const auto path = std::filesystem::path(_config.output.directory) /
+                      (name.empty() ? io::snapshotName(_snapshot_index++) : name);
     io::writeSnapshot(path.string(), _driver.toHost(t), meta);
 }
 
@@ -169,41 +175,38 @@ int Simulation<Scheme>::run() {
     std::printf("billow: %s\n%s", describe().c_str(), _deck.resolvedSummary().c_str());
 
     double t = tp.begin;
-    double last_dt = 0.0;
     long step = 0;
-    _driver.rebuildNeighbors();
-    Scheme::computeHydro(_driver, _config.scene.gamma);
-    recordDiagnostics(t, step, 0.0);
-    writeSnapshot(t);
-    writeDiagnostics();
-
+    double last_dt = 0.0;
     io::Progress progress(op.progress, tp.begin, tp.end);
-    double next_output = op.snapshot_every > 0.0 ? tp.begin + op.snapshot_every : tp.end;
     const double eps = 1e-12 * std::max(1.0, std::abs(tp.end));
-    while (t < tp.end - eps && (tp.max_steps == 0 || step < tp.max_steps)) {
-        ScopedRegion region("billow::Simulation::step");
-        double dt = Scheme::timeStep(_driver, tp.courant);
-        dt = std::min(dt, std::min(next_output, tp.end) - t);
-        if (!(dt > 0.0) || !std::isfinite(dt)) {
-            std::ostringstream msg;
-            msg << "billow: the time step collapsed to " << dt << " at t = " << t << ", step "
-                << step;
-            throw std::runtime_error(msg.str());
+    // Segments end at outputs; all particles are synchronised there.
+    auto segmentEnd = [&](double from) {
+        return op.snapshot_every > 0.0 ? std::min(from + op.snapshot_every, tp.end) : tp.end;
+    };
+    try {
+        _integrator.beginSegment(t, std::max(segmentEnd(t), t + eps));
+        recordDiagnostics(t, step, 0.0);
+        writeSnapshot(t);
+        writeDiagnostics();
+        while (t < tp.end - eps && (tp.max_steps == 0 || step < tp.max_steps)) {
+            const bool synchronised = _integrator.step();
+            last_dt = _integrator.time() - t;
+            t = _integrator.time();
+            ++step;
+            if (step % op.diagnostics_every == 0)
+                recordDiagnostics(t, step, last_dt);
+            progress.update(step, t, last_dt, _integrator.report().active);
+            if (synchronised && t < tp.end - eps) {
+                writeSnapshot(t);
+                writeDiagnostics();
+                _integrator.beginSegment(t, segmentEnd(t));
+            }
         }
-        last_dt = dt;
-        _driver.drift(dt);
-        _driver.rebuildNeighbors();
-        Scheme::computeHydro(_driver, _config.scene.gamma);
-        t += dt;
-        ++step;
-        if (step % op.diagnostics_every == 0)
-            recordDiagnostics(t, step, dt);
-        progress.update(step, t, dt, _driver.particles().nLocal());
-        if (t >= next_output - eps && t < tp.end - eps) {
-            writeSnapshot(t);
-            writeDiagnostics();
-            next_output += op.snapshot_every;
-        }
+    } catch (const BadStateError&) {
+        progress.finish();
+        writeSnapshot(t, "snapshot_failure.hdf5");
+        writeDiagnostics();
+        throw;
     }
     progress.finish();
     if (step % op.diagnostics_every != 0)

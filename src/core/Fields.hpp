@@ -22,7 +22,25 @@ enum class FieldKind {
 #define BILLOW_OPTIONAL_FIELDS(X)                                                                  \
     X(InternalEnergy, Scalar, "InternalEnergy")                                                    \
     X(Density, Scalar, "Density")                                                                  \
-    X(Pressure, Scalar, "Pressure")
+    X(Pressure, Scalar, "Pressure")                                                                \
+    X(Entropy, Scalar, "Entropy")                                                                  \
+    X(SoundSpeed, Scalar, "SoundSpeed")                                                            \
+    X(Omega, Scalar, "GradHTerm")                                                                  \
+    X(Acceleration, Vector, "Acceleration")                                                        \
+    X(ThermalRate, Scalar, "ThermalRate")                                                          \
+    X(KickVelocity, Vector, "KickVelocity")                                                        \
+    X(KickThermal, Scalar, "KickThermal")                                                          \
+    X(SignalVelocity, Scalar, "SignalVelocity")                                                    \
+    X(TimeStepLimit, Scalar, "TimeStepLimit")                                                      \
+    X(StepBegin, Integer, "StepBegin")                                                             \
+    X(StepEnd, Integer, "StepEnd")                                                                 \
+    X(VelocityDivergence, Scalar, "VelocityDivergence")                                            \
+    X(PreviousDivergence, Scalar, "PreviousVelocityDivergence")                                    \
+    X(VelocityCurl, Scalar, "VelocityCurl")                                                        \
+    X(BalsaraSwitch, Scalar, "BalsaraSwitch")                                                      \
+    X(ViscosityAlpha, Scalar, "ViscosityAlpha")                                                    \
+    X(ShockIndicator, Scalar, "ShockIndicator")                                                    \
+    X(ConductivityAlpha, Scalar, "ConductivityAlpha")
 
 //! Optional fields; positions, velocities, masses, h and IDs are always present.
 enum class Field : int {

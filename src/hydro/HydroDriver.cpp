@@ -76,7 +76,7 @@ io::Dataset hostColumns(const char* name, const View& view, Index n) {
 } // namespace Impl
 
 template <int Dim>
-void HydroDriver<Dim>::rebuildNeighbors() {
+void HydroDriver<Dim>::rebuildNeighbors(bool reorder) {
     ScopedRegion region("billow::HydroDriver::rebuildNeighbors");
     const Index n = _particles.nLocal();
     if (_box.periodic)
@@ -101,16 +101,58 @@ void HydroDriver<Dim>::rebuildNeighbors() {
     // Cap cells near the particle count: more cells than particles only costs memory.
     const long max_cells = 4L * (n + _halo.n_ghost) + 64;
     const auto grid = CellGrid<Dim>::make(lo, hi, width, max_cells);
-    const auto local_cells = cellSort<Dim>(_particles.x, n, grid);
-    _particles.permuteLocal(local_cells.sorted);
+    if (reorder)
+        _particles.permuteLocal(cellSort<Dim>(_particles.x, n, grid).sorted);
 
     _halo = buildHaloPlan(_particles, _box, width);
     billow::updateGhosts(_particles, _box, _halo, FieldBit::Position | FieldBit::SmoothingLength);
 
     const Index total = _particles.nTotal();
-    ScalarView<> radius("billow::HydroDriver::radius", total);
-    Impl::searchRadius<Dim>(_particles.h, radius, total, factor);
-    _neighbors = buildNeighborList<Dim>(_particles.x, radius, n, total, grid, _criterion);
+    _radius = ScalarView<>("billow::HydroDriver::radius", total);
+    Impl::searchRadius<Dim>(_particles.h, _radius, total, factor);
+    _neighbors = buildNeighborList<Dim>(_particles.x, _radius, n, total, grid, _criterion);
+    _x_built = VectorView<Dim>("billow::HydroDriver::xBuilt", n);
+    Kokkos::deep_copy(_x_built, Kokkos::subview(_particles.x, std::make_pair(0, n), Kokkos::ALL));
+    _displacement = 0.0;
+}
+
+template <int Dim>
+bool HydroDriver<Dim>::refreshNeighbors() {
+    ScopedRegion region("billow::HydroDriver::refreshNeighbors");
+    const Index n = _particles.nLocal();
+    const auto x = _particles.x;
+    const auto x0 = _x_built;
+    double d2_max = 0.0;
+    if (x0.extent(0) == static_cast<std::size_t>(n))
+        Kokkos::parallel_reduce(
+            "billow::HydroDriver::displacement", Kokkos::RangePolicy<ExecSpace>(0, n),
+            KOKKOS_LAMBDA(const Index i, double& m) {
+                double d2 = 0.0;
+                for (int d = 0; d < Dim; ++d)
+                    d2 += (x(i, d) - x0(i, d)) * (x(i, d) - x0(i, d));
+                m = d2 > m ? d2 : m;
+            },
+            Kokkos::Max<double>(d2_max));
+    else
+        d2_max = 1e300;
+    const double margin = 2.0 * math::sqrt(d2_max);
+    const auto h = _particles.h;
+    const auto radius = _radius;
+    Index too_wide = 1;
+    if (d2_max < 1e300)
+        Kokkos::parallel_reduce(
+            "billow::HydroDriver::listValid", Kokkos::RangePolicy<ExecSpace>(0, n),
+            KOKKOS_LAMBDA(const Index i, Index& bad) {
+                bad += 2.0 * h(i) + margin > radius(i) ? 1 : 0;
+            },
+            too_wide);
+    if (too_wide > 0) {
+        rebuildNeighbors();
+        return true;
+    }
+    _displacement = 0.5 * margin;
+    billow::updateGhosts(_particles, _box, _halo, FieldBit::Position | FieldBit::SmoothingLength);
+    return false;
 }
 
 template <int Dim>
@@ -213,7 +255,8 @@ io::ParticleData HydroDriver<Dim>::toHost(double time) const {
     p.ids.resize(n);
     for (Index i = 0; i < n; ++i) {
         for (int d = 0; d < Dim; ++d) {
-            p.coordinates[3 * i + d] = x(i, d);
+            // Between list rebuilds positions may sit just outside a periodic box.
+            p.coordinates[3 * i + d] = _box.periodic ? _box.wrap(x(i, d), d) : x(i, d);
             p.velocities[3 * i + d] = v(i, d);
         }
         p.masses[i] = m(i);

@@ -46,7 +46,14 @@ public:
 
     //! Wraps positions into a periodic box, reorders locals by cell, rebuilds the halo plan and
     //! the neighbour list for search radius 2 h (1 + skin) with the scheme's criterion.
-    void rebuildNeighbors();
+    //! With `reorder` false the locals keep their order (per-particle scratch stays valid).
+    void rebuildNeighbors(bool reorder = true);
+    //! Keeps the neighbour list while it still holds every pair the current h can need
+    //! (Verlet reuse: 2 h_i + 2 max displacement <= search radius of i); else rebuilds it.
+    //! Returns whether it rebuilt. Positions are wrapped into the box only on a rebuild.
+    bool refreshNeighbors();
+    //! Largest distance a local moved since the list was built.
+    double displacement() const { return _displacement; }
     //! Refreshes ghost copies of `fields` from their sources.
     void updateGhosts(FieldMask fields);
     //! x += v dt for local particles.
@@ -60,6 +67,20 @@ public:
         neighborParallelFor<Dim>(label, _neighbors, _particles.x, pass);
         ExecSpace().fence();
     }
+
+    //! Runs a pass over the rows `rows` (indices of locals) only.
+    template <class Pass>
+    void pass(const std::string& label, FieldMask ghost_fields, const Pass& pass,
+              const IndexView<>& rows) {
+        ScopedRegion region(label);
+        updateGhosts(ghost_fields);
+        neighborParallelFor<Dim>(label, _neighbors, _particles.x, pass,
+                                 Kokkos::View<const Index*, MemSpace>(rows));
+        ExecSpace().fence();
+    }
+
+    //! Neighbour-search radius per particle of the current list (locals and ghosts).
+    const ScalarView<>& searchRadius() const { return _radius; }
 
     //! Halo width and neighbour-search radius of the current h: 2 max(h) (1 + skin).
     double searchWidth() const;
@@ -80,6 +101,9 @@ private:
     NeighborCriterion _criterion;
     HaloPlan<Dim> _halo;
     NeighborList<> _neighbors;
+    ScalarView<> _radius;
+    VectorView<Dim> _x_built;
+    double _displacement = 0.0;
 };
 
 //! Builds a ParticleSet from host data (allocating `fields`), with h from `hydro.neighbours`

@@ -12,12 +12,12 @@ const std::vector<std::string>& kernelNames() {
 }
 
 const std::vector<std::string>& schemeNames() {
-    static const std::vector<std::string> names{"density"};
+    static const std::vector<std::string> names{"sph"};
     return names;
 }
 
 const std::vector<std::string>& generatorNames() {
-    static const std::vector<std::string> names{"lattice"};
+    static const std::vector<std::string> names{"lattice", "shock_tube", "sedov", "gresho"};
     return names;
 }
 
@@ -68,6 +68,56 @@ HydroParams HydroParams::read(Deck& deck) {
     p.search_skin = r.get("search_skin", p.search_skin);
     if (!(p.search_skin >= 0.0 && p.search_skin <= 1.0))
         r.fail("search_skin", "a number in [0, 1]");
+    p.formulation = r.choice("formulation", p.formulation, {"entropy", "energy"});
+    p.h_tolerance = r.get("h_tolerance", p.h_tolerance);
+    if (!(p.h_tolerance > 0.0 && p.h_tolerance < 0.1))
+        r.fail("h_tolerance", "a relative tolerance in (0, 0.1)");
+    p.h_max_iterations = r.get("h_max_iterations", p.h_max_iterations);
+    if (p.h_max_iterations < 1 || p.h_max_iterations > 1000)
+        r.fail("h_max_iterations", "an integer in [1, 1000]");
+    r.finish();
+    return p;
+}
+
+namespace {
+
+// The alpha, alpha_min and alpha_max keys of a dissipation switch, each in [0, 10].
+void readAlphas(SectionReader& r, const std::string& section, double& alpha, double& alpha_min,
+                double& alpha_max) {
+    alpha = r.get("alpha", alpha);
+    if (!(alpha >= 0.0 && alpha <= 10.0))
+        r.fail("alpha", "a number in [0, 10]");
+    alpha_min = r.get("alpha_min", alpha_min);
+    alpha_max = r.get("alpha_max", alpha_max);
+    if (!(alpha_min >= 0.0 && alpha_min <= alpha_max))
+        r.fail("alpha_min", "a number in [0, " + section + ".alpha_max]");
+    if (!(alpha_max <= 10.0))
+        r.fail("alpha_max", "a number <= 10");
+}
+
+} // namespace
+
+ViscosityParams ViscosityParams::read(Deck& deck) {
+    ViscosityParams p;
+    SectionReader r(deck, "viscosity");
+    p.mode = r.choice("mode", p.mode, {"constant", "cullen_dehnen"});
+    readAlphas(r, "viscosity", p.alpha, p.alpha_min, p.alpha_max);
+    p.beta = r.get("beta", p.beta);
+    if (!(p.beta >= 0.0 && p.beta <= 10.0))
+        r.fail("beta", "a number in [0, 10]");
+    p.decay_length = r.get("decay_length", p.decay_length);
+    if (!(p.decay_length > 0.0))
+        r.fail("decay_length", "a positive number");
+    p.balsara = r.get("balsara", p.balsara);
+    r.finish();
+    return p;
+}
+
+ConductivityParams ConductivityParams::read(Deck& deck) {
+    ConductivityParams p;
+    SectionReader r(deck, "conductivity");
+    p.mode = r.choice("mode", p.mode, {"off", "constant", "time_dependent"});
+    readAlphas(r, "conductivity", p.alpha, p.alpha_min, p.alpha_max);
     r.finish();
     return p;
 }
@@ -86,6 +136,20 @@ TimeParams TimeParams::read(Deck& deck) {
     p.max_steps = r.get("max_steps", p.max_steps);
     if (p.max_steps < 0)
         r.fail("max_steps", "an integer >= 0");
+    p.step_mode = r.choice("step_mode", p.step_mode, {"block", "global"});
+    p.max_dt = r.get("max_dt", p.max_dt);
+    if (!(p.max_dt >= 0.0))
+        r.fail("max_dt", "a time >= 0 (0: the output interval)");
+    p.acceleration_eta = r.get("acceleration_eta", p.acceleration_eta);
+    if (!(p.acceleration_eta > 0.0))
+        r.fail("acceleration_eta", "a positive number");
+    p.wake_up = r.get("wake_up", p.wake_up);
+    p.wake_up_factor = r.get("wake_up_factor", p.wake_up_factor);
+    if (!(p.wake_up_factor >= 1.0))
+        r.fail("wake_up_factor", "a number >= 1");
+    p.neighbour_step_ratio = r.get("neighbour_step_ratio", p.neighbour_step_ratio);
+    if (!(p.neighbour_step_ratio >= 1.0))
+        r.fail("neighbour_step_ratio", "a number >= 1");
     r.finish();
     return p;
 }
@@ -108,7 +172,8 @@ OutputParams OutputParams::read(Deck& deck) {
 }
 
 RunConfig RunConfig::read(Deck& deck) {
-    static const std::vector<std::string> sections{"scene", "hydro", "time", "output"};
+    static const std::vector<std::string> sections{"scene",        "hydro", "viscosity",
+                                                   "conductivity", "time",  "output"};
     for (const auto& entry : deck.root()) {
         if (!entry.first.IsScalar())
             throw InputError(deck.where(entry.first) + "section names must be plain names");
@@ -117,12 +182,15 @@ RunConfig RunConfig::read(Deck& deck) {
         for (const auto& s : sections)
             known = known || s == name;
         if (!known)
-            throw InputError(deck.where(entry.first) + "unknown section '" + name +
-                             "'; allowed: scene | hydro | time | output");
+            throw InputError(
+                deck.where(entry.first) + "unknown section '" + name +
+                "'; allowed: scene | hydro | viscosity | conductivity | time | output");
     }
     RunConfig c;
     c.scene = SceneParams::read(deck);
     c.hydro = HydroParams::read(deck);
+    c.viscosity = ViscosityParams::read(deck);
+    c.conductivity = ConductivityParams::read(deck);
     c.time = TimeParams::read(deck);
     c.output = OutputParams::read(deck);
     return c;

@@ -23,22 +23,56 @@ struct SceneParams {
 
 //! `hydro:` scheme and smoothing kernel.
 struct HydroParams {
-    std::string scheme = "density";     //!< hydro scheme
-    std::string kernel = "wendland_c6"; //!< smoothing kernel
-    double neighbours = 295.0;          //!< target neighbour number inside the support radius
-    double search_skin = 0.1;           //!< relative margin on the neighbour-search radius
+    std::string scheme = "sph";          //!< hydro scheme
+    std::string kernel = "wendland_c6";  //!< smoothing kernel
+    double neighbours = 295.0;           //!< target neighbour number inside the support radius
+    double search_skin = 0.1;            //!< relative margin on the neighbour-search radius
+    std::string formulation = "entropy"; //!< evolved thermal variable: entropy | energy
+    double h_tolerance = 1e-4;           //!< relative tolerance on the neighbour number
+    int h_max_iterations = 50;           //!< iterations of the h solver before it gives up
 
     //! Reads `hydro`.
     static HydroParams read(Deck& deck);
 };
 
+//! `viscosity:` artificial viscosity (thesis eq. 2.11-2.19).
+struct ViscosityParams {
+    std::string mode = "cullen_dehnen"; //!< constant | cullen_dehnen
+    double alpha = 1.0;                 //!< constant alpha; initial alpha of the switch
+    double alpha_min = 0.025;           //!< floor of the switch
+    double alpha_max = 1.0;             //!< ceiling of the switch
+    double beta = 3.0;                  //!< signal-velocity factor (eq. 2.13)
+    double decay_length = 4.0;          //!< l of eq. 2.19
+    bool balsara = true;                //!< Balsara shear limiter (eq. 2.14)
+
+    //! Reads `viscosity`.
+    static ViscosityParams read(Deck& deck);
+};
+
+//! `conductivity:` artificial conductivity (thesis eq. 2.6-2.9).
+struct ConductivityParams {
+    std::string mode = "constant"; //!< off | constant | time_dependent
+    double alpha = 1.0;            //!< constant alpha_c
+    double alpha_min = 0.0;        //!< floor of the time-dependent alpha_c
+    double alpha_max = 1.0;        //!< ceiling of the time-dependent alpha_c
+
+    //! Reads `conductivity`.
+    static ConductivityParams read(Deck& deck);
+};
+
 //! `time:` integration span and step control.
 struct TimeParams {
-    double begin = 0.0;       //!< start time (default: the IC file's Time, else 0)
-    bool begin_given = false; //!< whether the deck set time.begin
-    double end = 0.0;         //!< end time
-    double courant = 0.15;    //!< Courant factor
-    int max_steps = 0;        //!< stop after this many steps (0: no limit)
+    double begin = 0.0;                //!< start time (default: the IC file's Time, else 0)
+    bool begin_given = false;          //!< whether the deck set time.begin
+    double end = 0.0;                  //!< end time
+    double courant = 0.15;             //!< Courant factor
+    int max_steps = 0;                 //!< stop after this many steps (0: no limit)
+    std::string step_mode = "block";   //!< block (individual power-of-two steps) | global
+    double max_dt = 0.0;               //!< longest step (0: the output interval)
+    double acceleration_eta = 0.025;   //!< eta of dt = sqrt(2 eta h / |a|)
+    bool wake_up = true;               //!< wake-up limiter (thesis eq. 2.21)
+    double wake_up_factor = 3.0;       //!< f_w of eq. 2.21
+    double neighbour_step_ratio = 4.0; //!< largest step ratio between neighbours
 
     //! Reads `time`.
     static TimeParams read(Deck& deck);
@@ -57,10 +91,12 @@ struct OutputParams {
 
 //! All sections of a deck.
 struct RunConfig {
-    SceneParams scene;   //!< scene section
-    HydroParams hydro;   //!< hydro section
-    TimeParams time;     //!< time section
-    OutputParams output; //!< output section
+    SceneParams scene;               //!< scene section
+    HydroParams hydro;               //!< hydro section
+    ViscosityParams viscosity;       //!< viscosity section
+    ConductivityParams conductivity; //!< conductivity section
+    TimeParams time;                 //!< time section
+    OutputParams output;             //!< output section
 
     //! Reads every section; rejects unknown sections and keys.
     static RunConfig read(Deck& deck);

@@ -13,15 +13,29 @@
 
 namespace billow {
 
-//! Runs `pass` over every row of `list`; `x` holds positions of locals and ghosts.
-template <int Dim, class Pass, class Space = ExecSpace>
-void neighborParallelFor(const std::string& label, const NeighborList<Space>& list,
-                         const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
-                         const Pass& pass) {
+namespace Impl {
+//! Row k of a traversal is particle k (all rows).
+struct AllRows {
+    //! The particle of row k.
+    KOKKOS_INLINE_FUNCTION Index operator()(const Index k) const { return k; }
+};
+//! Row k of a traversal is particle rows(k) (a subset, e.g. the active particles).
+template <class Space>
+struct SelectedRows {
+    Kokkos::View<const Index*, typename Space::memory_space> rows; //!< particle per row
+    //! The particle of row k.
+    KOKKOS_INLINE_FUNCTION Index operator()(const Index k) const { return rows(k); }
+};
+
+template <int Dim, class Pass, class Space, class Rows>
+void neighborTraversal(const std::string& label, const NeighborList<Space>& list,
+                       const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
+                       const Pass& pass, const Rows& row_of, const Index n_rows) {
     const auto offsets = list.offsets;
     const auto neighbors = list.neighbors;
     Kokkos::parallel_for(
-        label, Kokkos::RangePolicy<Space>(0, list.n_query), KOKKOS_LAMBDA(const Index i) {
+        label, Kokkos::RangePolicy<Space>(0, n_rows), KOKKOS_LAMBDA(const Index k) {
+            const Index i = row_of(k);
             typename Pass::Accumulator acc;
             pass.begin(i, acc);
             double xi[Dim];
@@ -40,6 +54,25 @@ void neighborParallelFor(const std::string& label, const NeighborList<Space>& li
             }
             pass.finish(i, acc);
         });
+}
+} // namespace Impl
+
+//! Runs `pass` over every row of `list`; `x` holds positions of locals and ghosts.
+template <int Dim, class Pass, class Space = ExecSpace>
+void neighborParallelFor(const std::string& label, const NeighborList<Space>& list,
+                         const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
+                         const Pass& pass) {
+    Impl::neighborTraversal<Dim>(label, list, x, pass, Impl::AllRows{}, list.n_query);
+}
+
+//! Runs `pass` over the rows listed in `rows` only (e.g. the active particles).
+template <int Dim, class Pass, class Space = ExecSpace>
+void neighborParallelFor(const std::string& label, const NeighborList<Space>& list,
+                         const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
+                         const Pass& pass,
+                         const Kokkos::View<const Index*, typename Space::memory_space>& rows) {
+    Impl::neighborTraversal<Dim>(label, list, x, pass, Impl::SelectedRows<Space>{rows},
+                                 static_cast<Index>(rows.extent(0)));
 }
 
 } // namespace billow

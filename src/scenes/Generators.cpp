@@ -9,6 +9,12 @@ io::ParticleData generate(io::Deck& deck, const io::SceneParams& scene) {
     io::ParticleData p;
     if (scene.generator == "lattice")
         p = generateLattice(r, scene);
+    else if (scene.generator == "shock_tube")
+        p = generateShockTube(r, scene);
+    else if (scene.generator == "sedov")
+        p = generateSedov(r, scene);
+    else if (scene.generator == "gresho")
+        p = generateGresho(r, scene);
     r.finish();
     return p;
 }

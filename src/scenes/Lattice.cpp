@@ -1,5 +1,7 @@
-//! \brief The uniform-lattice scene: a periodic box of gas at rest or in uniform motion.
+//! \brief The uniform-lattice scene: a periodic box of gas at rest or in uniform motion,
+//! optionally with a seeded random displacement of every particle.
 #include "scenes/Generators.hpp"
+#include "scenes/LatticeBlock.hpp"
 
 #include <cmath>
 
@@ -7,12 +9,7 @@ namespace billow::scenes {
 
 io::ParticleData generateLattice(io::SectionReader& r, const io::SceneParams& scene) {
     const int dim = scene.dimension;
-    const double spacing = r.require<double>("spacing");
-    if (!(spacing > 0.0))
-        r.fail("spacing", "a positive length");
-    const double rho = r.get("density", 1.0);
-    if (!(rho > 0.0))
-        r.fail("density", "a positive density");
+    const auto [spacing, rho] = Impl::readLatticeKeys(r);
     if (r.has("pressure") && r.has("internal_energy"))
         r.fail("pressure", "either pressure or internal_energy, not both");
     double u = 1.0;
@@ -29,37 +26,34 @@ io::ParticleData generateLattice(io::SectionReader& r, const io::SceneParams& sc
     const auto velocity = r.get("velocity", std::vector<double>(dim, 0.0));
     if (static_cast<int>(velocity.size()) != dim)
         r.fail("velocity", "one component per dimension (" + std::to_string(dim) + ")");
+    const double jitter = r.get("jitter", 0.0);
+    if (!(jitter >= 0.0 && jitter < 0.5))
+        r.fail("jitter", "a fraction of the spacing in [0, 0.5)");
+    const int seed = r.get("seed", 1);
 
-    long cells[3] = {1, 1, 1};
-    std::size_t n = 1;
+    std::array<long, 3> cells = {1, 1, 1};
+    std::array<double, 3> cell = {0.0, 0.0, 0.0};
+    std::array<double, 3> v = {0.0, 0.0, 0.0};
     for (int d = 0; d < dim; ++d) {
-        const double count = scene.box[d] / spacing;
-        cells[d] = std::lround(count);
-        if (cells[d] < 1 || std::abs(count - cells[d]) > 1e-9 * count)
-            r.fail("spacing", "a spacing that divides every box length (box length " +
-                                  std::to_string(scene.box[d]) + " along dimension " +
-                                  std::to_string(d) + ")");
-        n *= static_cast<std::size_t>(cells[d]);
+        cells[d] = Impl::cellsAlong(r, "spacing", scene.box[d], spacing,
+                                    "the box length along dimension " + std::to_string(d));
+        cell[d] = spacing;
+        v[d] = velocity[d];
     }
 
     io::ParticleData p;
     p.dimension = dim;
     p.box = scene.box;
-    p.coordinates.assign(3 * n, 0.0);
-    p.velocities.assign(3 * n, 0.0);
-    p.masses.assign(n, rho * std::pow(spacing, dim));
-    p.internal_energy.assign(n, u);
-    p.ids.resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        std::size_t rest = k;
-        for (int d = 0; d < dim; ++d) {
-            const long c = static_cast<long>(rest % cells[d]);
-            rest /= cells[d];
-            p.coordinates[3 * k + d] = (c + 0.5) * spacing;
-            p.velocities[3 * k + d] = velocity[d];
-        }
-        p.ids[k] = static_cast<std::int64_t>(k + 1);
-    }
+    Impl::appendBlock(p, {0.0, 0.0, 0.0}, cell, cells, rho * std::pow(spacing, dim), u, v);
+    Impl::numberParticles(p);
+    // Displacement in [-jitter, jitter) spacings per component: the counter-th draw of the
+    // seed's stream, counter = 3 * index + component, so it depends on nothing but the seed.
+    if (jitter > 0.0)
+        for (std::size_t k = 0; k < p.size(); ++k)
+            for (int d = 0; d < dim; ++d) {
+                const double xi = Impl::uniform01(static_cast<std::uint64_t>(seed), 3 * k + d);
+                p.coordinates[3 * k + d] += (2.0 * xi - 1.0) * jitter * spacing;
+            }
     return p;
 }
 

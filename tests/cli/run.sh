@@ -17,7 +17,7 @@ for f in run.yaml diagnostics.csv snapshot_0000.hdf5 snapshot_0001.hdf5 snapshot
 done
 ls one | grep -q '\.tmp' && fail "temporary files left behind"
 grep -qF "density check" one.log || fail "no density check printed"
-grep -qF "hydro: {scheme: density" one.log || fail "resolved deck not logged at start: $(head -5 one.log)"
+grep -qF "hydro: {scheme: sph" one.log || fail "resolved deck not logged at start: $(head -5 one.log)"
 "$billow" run "${small[@]}" --set output.directory=progress --set output.progress=always > progress.log
 grep -qE "^step 1 .*updates/s$" progress.log || fail "no plain progress line: $(cat progress.log)"
 grep -q $'\r' progress.log && fail "progress redraws with carriage returns when not on a terminal"
@@ -32,9 +32,15 @@ done
     --set "scene.initial_conditions={file: one/snapshot_0002.hdf5}" \
     --set time.end=1.5 > again.log || fail "snapshot rejected as IC: $(cat again.log)"
 grep -qE "^  begin: 1$" again/run.yaml || fail "restart did not start at the snapshot time: $(grep begin again/run.yaml)"
-cmp -s <(h5dump -d /PartType0/SmoothingLength one/snapshot_0002.hdf5 | tail -n +3) \
-    <(h5dump -d /PartType0/SmoothingLength again/snapshot_0000.hdf5 | tail -n +3) ||
-    fail "SmoothingLength changed through a snapshot -> IC round trip"
+/usr/bin/python3 - <<'PY' || fail "SmoothingLength changed through a snapshot -> IC round trip"
+import h5py, numpy as np
+# Compared by particle: the restart reorders particles into its own cell order.
+a = h5py.File("one/snapshot_0002.hdf5", "r")["PartType0"]
+b = h5py.File("again/snapshot_0000.hdf5", "r")["PartType0"]
+ha = a["SmoothingLength"][...][np.argsort(a["ParticleIDs"][...])]
+hb = b["SmoothingLength"][...][np.argsort(b["ParticleIDs"][...])]
+assert np.array_equal(ha, hb), np.abs(ha - hb).max()
+PY
 
 # A SWIFT makeIC.py-style file: vector BoxSize, float32 fields, uint64 IDs, extra attributes.
 /usr/bin/python3 - <<'PY'
@@ -73,7 +79,9 @@ import h5py, numpy as np
 with h5py.File("swift/snapshot_0000.hdf5", "r") as f:
     assert list(f["Header"].attrs["BoxLengths"]) == [1.0, 1.0]
     assert f["PartType0/Masses"].shape == (256,)
-    assert np.allclose(f["PartType0/SmoothingLength"][...], np.float32(1.2 / 16))
+    # h comes from the file, then the h iteration makes every support hold 20 neighbours.
+    H = f["PartType0/SmoothingLength"][...]
+    assert np.allclose(H, H[0]) and abs(H[0] / (np.sqrt(20 / np.pi) / 16) - 1) < 0.05, H[:4]
     assert sorted(f["PartType0/ParticleIDs"][...]) == list(range(1, 257))
 PY
 finish

@@ -1,8 +1,9 @@
-//! \brief Free streaming of a uniform periodic lattice: the SPH density of every particle must
-//! stay equal to the exact lattice sum rho = m sum_k W(a |k|, h) (thesis eq. 1.44) at all times,
-//! since a uniform translation changes no distance. Exercises drift, wrap, halo, cell sort,
-//! neighbour list and the generic pass together.
-#include "hydro/DensityScheme.hpp"
+//! \brief A uniform periodic lattice in uniform motion: the SPH density of every particle must
+//! equal the exact lattice sum rho = m sum_k W(a |k|, h) (thesis eq. 1.41) at the smoothing
+//! length the h iteration chose, that h must give the target neighbour number, and both must
+//! stay so at all times, since a uniform translation changes no distance. Exercises drift,
+//! wrap, halo, cell sort, neighbour list, the h solver and the density pass together.
+#include "hydro/sph/SphScheme.hpp"
 #include "smoothing/KernelList.hpp"
 
 #include <gtest/gtest.h>
@@ -56,27 +57,50 @@ void checkFreeStreaming(int cells, double n_ngb) {
         ics.internal_energy.push_back(1.5);
         ics.ids.push_back(static_cast<std::int64_t>(k + 1));
     }
-    const double h = Kernel::hForNeighbours(n_ngb, 1.0 / std::pow(a, Dim));
-    using Scheme = DensityScheme<Kernel>;
+    // Start 20% off the answer so that the h iteration has work to do.
+    const double h0 = 1.2 * Kernel::hForNeighbours(n_ngb, 1.0 / std::pow(a, Dim));
+    io::RunConfig config;
+    config.scene.gamma = 5.0 / 3.0;
+    config.hydro.neighbours = n_ngb;
+    config.hydro.h_tolerance = 1e-8;
+    config.hydro.formulation = "energy";
+    using Scheme = SphScheme<Kernel, false>;
+    Scheme scheme(config);
     Box<Dim> box;
     for (int d = 0; d < Dim; ++d)
         box.length[d] = ics.box[d];
-    HydroDriver<Dim> driver(box, particlesFromHost<Dim>(ics, Scheme::fields(), h), 0.1);
+    HydroDriver<Dim> driver(box, particlesFromHost<Dim>(ics, scheme.fields(), h0), 0.1,
+                            Scheme::criterion);
+    driver.rebuildNeighbors();
+    scheme.initialise(driver);
+    const double h =
+        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), driver.particles().h)(0);
+    // N(h) = V_d (2h)^d sum_k W(a |k|, h) must meet the target to the iteration's tolerance.
+    const double n_sum = exactLatticeDensity<Kernel>(a, 1.0, h);
+    EXPECT_NEAR(kernels::neighbourNumber<Dim>(h, n_sum), n_ngb, 1e-8 * n_ngb);
     const double expected = exactLatticeDensity<Kernel>(a, ics.masses[0], h);
 
+    const IndexView<> all = selectIndices(
+        "test::all", driver.particles().nLocal(), KOKKOS_LAMBDA(const Index) { return true; });
     for (int step = 0; step <= 5; ++step) {
-        if (step > 0)
+        if (step > 0) {
             driver.drift(0.7 * a); // not a lattice vector: positions leave the lattice sites
-        driver.rebuildNeighbors();
-        Scheme::computeHydro(driver, 5.0 / 3.0);
+            driver.rebuildNeighbors(false);
+            scheme.density(driver, all, TimeLine{}, 0);
+            scheme.thermodynamics(driver, all);
+        }
         const auto rho = Kokkos::create_mirror_view_and_copy(
             Kokkos::HostSpace(), driver.particles().scalar(Field::Density));
         const auto P = Kokkos::create_mirror_view_and_copy(
             Kokkos::HostSpace(), driver.particles().scalar(Field::Pressure));
+        const auto hs =
+            Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), driver.particles().h);
         for (Index i = 0; i < driver.particles().nLocal(); ++i) {
-            // Round-off only: positions carry ~1e-16 relative error after drifting and wrapping.
-            ASSERT_NEAR(rho(i), expected, 1e-12 * expected) << "step " << step << " i " << i;
-            ASSERT_NEAR(P(i), 2.0 / 3.0 * expected * 1.5, 1e-12 * expected);
+            // Round-off only: positions carry ~1e-16 relative error after drifting and wrapping,
+            // and every particle solves the same h equation.
+            ASSERT_NEAR(hs(i), h, 1e-10 * h) << "step " << step << " i " << i;
+            ASSERT_NEAR(rho(i), expected, 1e-9 * expected) << "step " << step << " i " << i;
+            ASSERT_NEAR(P(i), 2.0 / 3.0 * rho(i) * 1.5, 1e-12 * expected);
         }
     }
     const auto totals = driver.totals();

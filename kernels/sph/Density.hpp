@@ -1,0 +1,175 @@
+//! \brief The SPH density pass with the smoothing-length iteration: rho_i (thesis eq. 1.41),
+//! the grad-h term Omega_i (eq. 1.48), div v and curl v (eq. 1.50), the shock indicator R_i of
+//! the Cullen & Dehnen switch (eq. 2.15) and grad u for the time-dependent conductivity
+//! (eq. 2.9). Run repeatedly over the particles whose h has not converged.
+#pragma once
+
+#include "Pair.hpp"
+#include "sph/ArtificialConductivity.hpp"
+#include "sph/ArtificialViscosity.hpp"
+#include "sph/SmoothingLength.hpp"
+#include "sph/SphParams.hpp"
+
+#include <Kokkos_Core.hpp>
+
+namespace billow::kernels {
+
+//! Gather pass over j within 2 h_i. Reads only fields it never writes, so the result does not
+//! depend on the order in which particles finish.
+template <class Kernel, bool Conduction, class Mem>
+struct SphDensityPass {
+    static constexpr int Dim = Kernel::dim; //!< dimension
+    using Scalars = Kokkos::View<double*, Mem>;
+    using Vectors = Kokkos::View<double* [Dim], Mem>;
+    using Ints = Kokkos::View<int*, Mem>;
+
+    SphParams params;            //!< options
+    double tick;                 //!< seconds per integer time unit (for the switch's dt)
+    int ti_now;                  //!< current integer time
+    Scalars m;                   //!< masses (locals and ghosts)
+    Vectors v;                   //!< velocities (locals and ghosts)
+    Scalars u;                   //!< specific energies (locals and ghosts; conduction only)
+    Scalars div_previous;        //!< div v of the previous evaluation (locals and ghosts)
+    Scalars thermal;             //!< A or u of the locals
+    Scalars h;                   //!< smoothing lengths (locals; written while iterating)
+    Scalars h_lo, h_hi, h_limit; //!< bracket of the h iteration (locals)
+    Ints status;                 //!< HStatus per local
+    Ints step_begin;             //!< start of the current step, integer time (locals)
+    Scalars c;                   //!< sound speeds of the last evaluation (locals and ghosts)
+    Scalars rho, omega, div, curl, balsara, alpha, alpha_c; //!< outputs (locals)
+
+    //! Per-particle sums, held in registers.
+    struct Accumulator {
+        double n;           //!< sum W(h_i): number density
+        double dn_dh;       //!< sum dW/dh
+        double rho;         //!< sum m W
+        double drho_dh;     //!< sum m dW/dh
+        double R;           //!< sum sign(div v_j) m_j W (eq. 2.15)
+        double div;         //!< sum m_j (v_j - v_i) . grad W
+        double curl[3];     //!< sum m_j (v_j - v_i) x grad W
+        double vi[Dim];     //!< v_i
+        double grad_u[Dim]; //!< sum m_j (u_j - u_i) grad W (conduction only)
+        double u_i;         //!< u_i (conduction only)
+        double c_i;         //!< c_i
+        double v_sig;       //!< max_j (c_i + c_j) / 2 - min(0, w_ij): the switch's signal speed
+    };
+
+    //! Self contribution at r = 0.
+    KOKKOS_INLINE_FUNCTION void begin(int i, Accumulator& a) const {
+        const auto k = Kernel::values(0.0, h(i));
+        a.n = k.W;
+        a.dn_dh = k.dWdh;
+        a.rho = m(i) * k.W;
+        a.drho_dh = m(i) * k.dWdh;
+        a.R = (div_previous(i) < 0.0 ? -1.0 : 1.0) * m(i) * k.W;
+        a.div = 0.0;
+        for (int c = 0; c < 3; ++c)
+            a.curl[c] = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+            a.vi[d] = v(i, d);
+            a.grad_u[d] = 0.0;
+        }
+        a.u_i = Conduction ? u(i) : 0.0;
+        a.c_i = c(i);
+        a.v_sig = a.c_i;
+    }
+
+    //! Adds particle j; W vanishes beyond the support, so list padding is harmless.
+    KOKKOS_INLINE_FUNCTION void interact(int i, int j, const PairGeometry<Dim>& pair,
+                                         Accumulator& a) const {
+        const auto k = Kernel::values(pair.r, h(i));
+        const double m_j = m(j);
+        a.n += k.W;
+        a.dn_dh += k.dWdh;
+        a.rho += m_j * k.W;
+        a.drho_dh += m_j * k.dWdh;
+        a.R += (div_previous(j) < 0.0 ? -m_j : m_j) * k.W;
+        if (pair.r > 0.0) {
+            // grad_i W_ij = dW/dr r_ij / r with r_ij = x_i - x_j.
+            const double F = k.dWdr / pair.r;
+            double dv[Dim];
+            double dv_dot = 0.0;
+            for (int d = 0; d < Dim; ++d) {
+                dv[d] = v(j, d) - a.vi[d];
+                dv_dot += dv[d] * pair.dx[d];
+            }
+            a.div += m_j * F * dv_dot;
+            // Cullen & Dehnen's signal speed, over j inside i's support; w_ij = -dv.dx / r.
+            if (k.W > 0.0) {
+                const double w = -dv_dot / pair.r;
+                const double vs = 0.5 * (a.c_i + c(j)) - (w < 0.0 ? w : 0.0);
+                a.v_sig = vs > a.v_sig ? vs : a.v_sig;
+            }
+            if constexpr (Dim == 2) {
+                a.curl[2] += m_j * F * (dv[0] * pair.dx[1] - dv[1] * pair.dx[0]);
+            } else if constexpr (Dim == 3) {
+                a.curl[0] += m_j * F * (dv[1] * pair.dx[2] - dv[2] * pair.dx[1]);
+                a.curl[1] += m_j * F * (dv[2] * pair.dx[0] - dv[0] * pair.dx[2]);
+                a.curl[2] += m_j * F * (dv[0] * pair.dx[1] - dv[1] * pair.dx[0]);
+            }
+            if constexpr (Conduction) {
+                const double du = m_j * (u(j) - a.u_i) * F;
+                for (int d = 0; d < Dim; ++d)
+                    a.grad_u[d] += du * pair.dx[d];
+            }
+        }
+        (void)i;
+    }
+
+    //! Accepts h and stores the density quantities, or proposes the next h.
+    KOKKOS_INLINE_FUNCTION void finish(int i, const Accumulator& a) const {
+        double h_i = h(i);
+        HBracket b{h_lo(i), h_hi(i), h_limit(i)};
+        const HStatus s = smoothingLengthStep<Dim>(h_i, neighbourNumber<Dim>(h_i, a.n),
+                                                   neighbourNumberSlope<Dim>(h_i, a.n, a.dn_dh),
+                                                   params.neighbours, params.h_tolerance, b);
+        status(i) = static_cast<int>(s);
+        if (s != HStatus::Converged) {
+            h(i) = h_i;
+            h_lo(i) = b.lo;
+            h_hi(i) = b.hi;
+            return;
+        }
+        const double rho_i = a.rho;
+        // Omega = 1 - dh/drho sum m dW/dh with h proportional to rho^(-1/d) (eq. 1.48).
+        const double omega_i = 1.0 + h_i / (Dim * rho_i) * a.drho_dh;
+        const double div_i = a.div / (omega_i * rho_i);
+        const double curl_i =
+            math::sqrt(a.curl[0] * a.curl[0] + a.curl[1] * a.curl[1] + a.curl[2] * a.curl[2]) /
+            (omega_i * rho_i);
+        rho(i) = rho_i;
+        omega(i) = omega_i;
+        div(i) = div_i;
+        curl(i) = curl_i;
+
+        const double P_i = params.entropy ? thermal(i) * math::pow(rho_i, params.eos.gamma)
+                                          : params.eos.pressureFromEnergy(rho_i, thermal(i));
+        const double c_i = params.eos.soundSpeed(rho_i, P_i);
+        balsara(i) = params.balsara ? balsaraSwitch(div_i, curl_i, c_i, h_i) : 1.0;
+        if (params.cullen_dehnen) {
+            const double dt = (ti_now - step_begin(i)) * tick;
+            CullenDehnenState cd;
+            cd.alpha = alpha(i);
+            cd.div_v = div_i;
+            cd.div_dot = dt > 0.0 ? (div_i - div_previous(i)) / dt : 0.0;
+            cd.curl_v = curl_i;
+            cd.R = a.R / rho_i;
+            cd.h = 2.0 * h_i; // Gadget's and Cullen & Dehnen's h is the support radius
+            cd.v_sig = a.v_sig > c_i ? a.v_sig : c_i;
+            cd.dt = dt;
+            alpha(i) =
+                cullenDehnenAlpha(cd, params.alpha_min, params.alpha_max, params.decay_length);
+        }
+        if constexpr (Conduction) {
+            if (params.conduction_time_dependent) {
+                double g2 = 0.0;
+                for (int d = 0; d < Dim; ++d)
+                    g2 += a.grad_u[d] * a.grad_u[d];
+                alpha_c(i) = timeDependentConductivity(2.0 * h_i, math::sqrt(g2) / rho_i, a.u_i,
+                                                       params.alpha_c_min, params.alpha_c_max);
+            }
+        }
+    }
+};
+
+} // namespace billow::kernels

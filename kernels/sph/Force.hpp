@@ -1,0 +1,143 @@
+//! \brief The SPH force pass: the grad-h pressure force (thesis eq. 1.58/1.63), the adiabatic
+//! energy equation (eq. 1.64) or the entropy equation (eq. 1.60), artificial viscosity
+//! (eq. 2.11-2.13), artificial conductivity (eq. 2.6-2.7, compiled in only when `Conduction`),
+//! and the particle's time-step limit (eq. 2.20 and the acceleration criterion).
+#pragma once
+
+#include "Pair.hpp"
+#include "sph/ArtificialConductivity.hpp"
+#include "sph/ArtificialViscosity.hpp"
+#include "sph/SphParams.hpp"
+
+#include <Kokkos_Core.hpp>
+
+namespace billow::kernels {
+
+//! Gather pass over j with r < max(2 h_i, 2 h_j) (a symmetric list): each pair term is the
+//! exact negative of its partner's, so momentum and energy are conserved pairwise.
+template <class Kernel, bool Conduction, class Mem>
+struct SphForcePass {
+    static constexpr int Dim = Kernel::dim; //!< dimension
+    using Scalars = Kokkos::View<double*, Mem>;
+    using Vectors = Kokkos::View<double* [Dim], Mem>;
+    using Ints = Kokkos::View<int*, Mem>;
+
+    SphParams params;                               //!< options
+    double tick;                                    //!< seconds per integer time unit
+    Scalars m, h, rho, P, omega, c, alpha, balsara; //!< locals and ghosts
+    Vectors v;                                      //!< velocities, locals and ghosts
+    Scalars u, alpha_c;                             //!< conduction only, locals and ghosts
+    Ints step_begin, step_end;                      //!< current steps, locals and ghosts
+    Vectors acceleration;                           //!< output dv/dt (locals)
+    Scalars rate;                                   //!< output dA/dt or du/dt (locals)
+    Scalars signal;                                 //!< output max_j v_sig,ij (locals)
+    Scalars dt_limit;                               //!< output time-step limit (locals)
+
+    //! Per-particle sums, held in registers.
+    struct Accumulator {
+        double a[Dim];  //!< acceleration
+        double du_pdv;  //!< sum m_j v_ij . grad W(h_i) (adiabatic term of eq. 1.64)
+        double du_diss; //!< dissipative du/dt: viscous heating and conduction
+        double v_sig;   //!< largest pair signal velocity
+        int min_step;   //!< shortest current step among the neighbours
+        double vi[Dim]; //!< v_i
+        double h_i, rho_i, c_i, alpha_i, f_i, P_term_i, P_i, u_i, alpha_c_i; //!< i's state
+    };
+
+    //! Loads i's state into registers.
+    KOKKOS_INLINE_FUNCTION void begin(int i, Accumulator& a) const {
+        for (int d = 0; d < Dim; ++d) {
+            a.a[d] = 0.0;
+            a.vi[d] = v(i, d);
+        }
+        a.du_pdv = 0.0;
+        a.du_diss = 0.0;
+        a.h_i = h(i);
+        a.rho_i = rho(i);
+        a.c_i = c(i);
+        a.v_sig = 2.0 * a.c_i;
+        a.min_step = step_end(i) - step_begin(i);
+        a.alpha_i = alpha(i);
+        a.f_i = balsara(i);
+        a.P_i = P(i);
+        a.P_term_i = a.P_i / (omega(i) * a.rho_i * a.rho_i);
+        a.u_i = Conduction ? u(i) : 0.0;
+        a.alpha_c_i = Conduction ? alpha_c(i) : 0.0;
+    }
+
+    //! Adds the pair (i, j).
+    KOKKOS_INLINE_FUNCTION void interact(int i, int j, const PairGeometry<Dim>& pair,
+                                         Accumulator& a) const {
+        (void)i;
+        if (!(pair.r > 0.0))
+            return;
+        const double h_j = h(j);
+        const double F_i = Kernel::dWdr(pair.r, a.h_i);
+        const double F_j = Kernel::dWdr(pair.r, h_j);
+        if (F_i == 0.0 && F_j == 0.0) // outside both supports: list padding
+            return;
+        const double m_j = m(j);
+        const double rho_j = rho(j);
+        const double inv_r = 1.0 / pair.r;
+        double w = 0.0; // v_ij . r_hat
+        for (int d = 0; d < Dim; ++d)
+            w += (a.vi[d] - v(j, d)) * pair.dx[d];
+        w *= inv_r;
+
+        // Pressure force with grad-h terms (eq. 1.63), written as a scalar along r_hat.
+        const double P_term_j = P(j) / (omega(j) * rho_j * rho_j);
+        double radial = -m_j * (a.P_term_i * F_i + P_term_j * F_j);
+        a.du_pdv += m_j * w * F_i;
+
+        // Artificial viscosity (eq. 2.11-2.13).
+        const double c_j = c(j);
+        const double v_sig = signalVelocity(a.c_i, c_j, w, params.beta);
+        a.v_sig = v_sig > a.v_sig ? v_sig : a.v_sig;
+        const double rho_ij = 0.5 * (a.rho_i + rho_j);
+        const double F_bar = 0.5 * (F_i + F_j);
+        const double Pi =
+            viscousPi(0.5 * (a.alpha_i + alpha(j)), 0.5 * (a.f_i + balsara(j)), v_sig, w, rho_ij);
+        radial -= m_j * Pi * F_bar;
+        a.du_diss += 0.5 * m_j * Pi * F_bar * w;
+
+        // Artificial conductivity (eq. 2.6-2.7).
+        if constexpr (Conduction) {
+            const double v_c = conductionSignalVelocity(a.P_i, P(j), rho_ij);
+            a.du_diss += conductionRate(m_j, rho_ij, 0.5 * (a.alpha_c_i + alpha_c(j)), v_c, a.u_i,
+                                        u(j), F_bar);
+        }
+
+        for (int d = 0; d < Dim; ++d)
+            a.a[d] += radial * pair.dx[d] * inv_r;
+        const int step_j = step_end(j) - step_begin(j);
+        a.min_step = (step_j > 0 && (a.min_step <= 0 || step_j < a.min_step)) ? step_j : a.min_step;
+    }
+
+    //! Stores the derivatives and the time-step limit.
+    KOKKOS_INLINE_FUNCTION void finish(int i, const Accumulator& a) const {
+        double a2 = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+            acceleration(i, d) = a.a[d];
+            a2 += a.a[d] * a.a[d];
+        }
+        rate(i) = params.entropy ? params.eos.entropyRate(a.rho_i, a.du_diss)
+                                 : a.P_term_i * a.du_pdv + a.du_diss;
+        signal(i) = a.v_sig;
+        // Courant condition dt = C H / v_sig (eq. 2.20) and dt = sqrt(2 eta H / |a|), with H = 2h
+        // the support radius (Gadget's h, for which the thesis' C = 0.15 was chosen).
+        const double H_i = 2.0 * a.h_i;
+        double dt = a.v_sig > 0.0 ? params.courant * H_i / a.v_sig : 1e300;
+        if (a2 > 0.0) {
+            const double dt_a = math::sqrt(2.0 * params.acceleration_eta * H_i / math::sqrt(a2));
+            dt = dt_a < dt ? dt_a : dt;
+        }
+        // No neighbour may step more than neighbour_step_ratio times more often than i.
+        if (a.min_step > 0) {
+            const double dt_n = params.neighbour_step_ratio * a.min_step * tick;
+            dt = dt_n < dt ? dt_n : dt;
+        }
+        dt_limit(i) = dt;
+    }
+};
+
+} // namespace billow::kernels

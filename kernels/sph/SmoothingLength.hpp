@@ -1,0 +1,67 @@
+//! \brief One safeguarded Newton step of the smoothing-length equation
+//! N(h) = V_d (2h)^d sum_j W(r_ij, h) = N_ngb (the kernel-weighted neighbour number that
+//! Gadget and the thesis fix, eq. 1.42-1.43), with a bisection fallback.
+#pragma once
+
+#include "Macros.hpp"
+#include "Math.hpp"
+#include "smoothing/SmoothingKernel.hpp"
+
+namespace billow::kernels {
+
+//! Where a particle's h iteration stands.
+enum class HStatus : int {
+    Converged = 0,       //!< |N(h) - N_ngb| within tolerance: the stored sums belong to this h
+    Iterating = 1,       //!< h was updated; the density pass must run again
+    NeedsWiderSearch = 2 //!< the root lies beyond the neighbour list's search radius
+};
+
+//! Bracket and iterate of one particle's h equation.
+struct HBracket {
+    double lo;    //!< largest h known to give N < N_ngb (0 if none)
+    double hi;    //!< smallest h known to give N > N_ngb (< 0 if none)
+    double limit; //!< largest h the current neighbour list can evaluate
+};
+
+//! Neighbour number N(h) = V_d (2h)^d n from the number-density sum n = sum_j W(r_ij, h).
+template <int Dim>
+BILLOW_FUNCTION double neighbourNumber(double h, double n) {
+    double Hd = 1.0;
+    for (int d = 0; d < Dim; ++d)
+        Hd *= 2.0 * h;
+    return unitBallVolume<Dim>() * Hd * n;
+}
+
+//! dN/dh from n and dn/dh = sum_j dW/dh.
+template <int Dim>
+BILLOW_FUNCTION double neighbourNumberSlope(double h, double n, double dn_dh) {
+    double Hd = 1.0;
+    for (int d = 0; d < Dim; ++d)
+        Hd *= 2.0 * h;
+    return unitBallVolume<Dim>() * Hd * (Dim * n / h + dn_dh);
+}
+
+//! Given N(h) and dN/dh at the current h, either accepts h or proposes the next one (Newton
+//! inside the bracket, bisection when Newton leaves it), updating the bracket. Returns the
+//! status; `h` is overwritten with the next iterate unless converged.
+template <int Dim>
+BILLOW_FUNCTION HStatus smoothingLengthStep(double& h, double N, double dN_dh, double N_ngb,
+                                            double tolerance, HBracket& b) {
+    const double f = N - N_ngb;
+    if (math::abs(f) <= tolerance * N_ngb)
+        return HStatus::Converged;
+    if (f < 0.0)
+        b.lo = h > b.lo ? h : b.lo;
+    else
+        b.hi = (b.hi < 0.0 || h < b.hi) ? h : b.hi;
+    if (f < 0.0 && h >= b.limit)
+        return HStatus::NeedsWiderSearch;
+    double next = dN_dh > 0.0 ? h - f / dN_dh : -1.0;
+    const double upper = b.hi > 0.0 ? b.hi : b.limit;
+    if (!(next > b.lo && next < upper)) // Newton left the bracket (or N is flat): bisect
+        next = b.hi > 0.0 ? 0.5 * (b.lo + b.hi) : (2.0 * h < b.limit ? 2.0 * h : b.limit);
+    h = next;
+    return HStatus::Iterating;
+}
+
+} // namespace billow::kernels

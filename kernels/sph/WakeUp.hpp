@@ -1,0 +1,90 @@
+//! \brief The time-step limiter of Saitoh & Makino (2009) with OpenGadget3's signal-velocity
+//! wake-up (thesis eq. 2.21; Pakmor et al. 2012): an inactive particle is woken when an active
+//! neighbour's pair signal velocity exceeds f_w times its own, or when its step is more than
+//! neighbour_step_ratio times longer than the neighbour's new step.
+#pragma once
+
+#include "Pair.hpp"
+#include "sph/ArtificialViscosity.hpp"
+
+#include <Kokkos_Core.hpp>
+
+namespace billow::kernels {
+
+//! Gather pass over the inactive particles j (rows) and their neighbours i. An active i is one
+//! whose new step began now (step_begin == ti_now). A woken j ends its step at the end of the
+//! shortest waking neighbour's step, and its opening half kick is corrected to that length.
+template <int Dim, class Mem>
+struct WakeUpPass {
+    using Scalars = Kokkos::View<double*, Mem>;
+    using Vectors = Kokkos::View<double* [Dim], Mem>;
+    using Ints = Kokkos::View<int*, Mem>;
+
+    double factor;                       //!< f_w of eq. 2.21
+    double step_ratio;                   //!< largest allowed step ratio between neighbours
+    double beta;                         //!< signal-velocity factor (eq. 2.13)
+    double tick;                         //!< seconds per integer time unit
+    int ti_now;                          //!< current integer time
+    Vectors v;                           //!< velocities (locals and ghosts)
+    Scalars c;                           //!< sound speeds (locals and ghosts)
+    Scalars signal;                      //!< the inactive particle's own signal velocity (locals)
+    Ints step_begin;                     //!< locals and ghosts
+    Ints step_end;                       //!< locals and ghosts; written for woken rows
+    Vectors acceleration, kick_velocity; //!< locals
+    Scalars rate, kick_thermal;          //!< locals
+    Kokkos::View<int, Mem> woken;        //!< count of woken particles (one atomic per row)
+
+    //! Shortest waking step found so far (0: none).
+    struct Accumulator {
+        int wake_step;     //!< new step length of j, or 0
+        double vj[Dim];    //!< v_j
+        double c_j, sig_j; //!< j's sound and signal speeds
+        int own_step;      //!< j's current step length
+    };
+
+    //! Loads j's state.
+    KOKKOS_INLINE_FUNCTION void begin(int j, Accumulator& a) const {
+        a.wake_step = 0;
+        for (int d = 0; d < Dim; ++d)
+            a.vj[d] = v(j, d);
+        a.c_j = c(j);
+        a.sig_j = signal(j);
+        a.own_step = step_end(j) - step_begin(j);
+    }
+
+    //! Checks one neighbour i.
+    KOKKOS_INLINE_FUNCTION void interact(int j, int i, const PairGeometry<Dim>& pair,
+                                         Accumulator& a) const {
+        (void)j;
+        if (step_begin(i) != ti_now || !(pair.r > 0.0))
+            return;
+        const int step_i = step_end(i) - step_begin(i);
+        double w = 0.0;
+        for (int d = 0; d < Dim; ++d)
+            w += (v(i, d) - a.vj[d]) * pair.dx[d];
+        w = -w / pair.r; // pair.dx = x_j - x_i here; w = v_ij . r_hat_ij
+        const double v_sig = signalVelocity(c(i), a.c_j, w, beta);
+        const bool wake = v_sig > factor * a.sig_j || a.own_step > step_ratio * step_i;
+        if (wake && (a.wake_step == 0 || step_i < a.wake_step))
+            a.wake_step = step_i;
+    }
+
+    //! Shortens j's step and corrects its opening kick.
+    KOKKOS_INLINE_FUNCTION void finish(int j, const Accumulator& a) const {
+        if (a.wake_step == 0)
+            return;
+        const int old_end = step_end(j);
+        const int new_end = ti_now + a.wake_step < old_end ? ti_now + a.wake_step : old_end;
+        if (new_end == old_end)
+            return;
+        // The opening half kick assumed the old step: replace a dt_old / 2 by a dt_new / 2.
+        const double correction = 0.5 * (new_end - old_end) * tick;
+        for (int d = 0; d < Dim; ++d)
+            kick_velocity(j, d) += acceleration(j, d) * correction;
+        kick_thermal(j) += rate(j) * correction;
+        step_end(j) = new_end;
+        Kokkos::atomic_increment(&woken());
+    }
+};
+
+} // namespace billow::kernels

@@ -1,0 +1,262 @@
+//! \brief Kick-drift-kick leapfrog on hierarchical power-of-two (block) time steps, with
+//! inactive particles drifted and predicted, the wake-up limiter (thesis section 2.3.5) and a
+//! global-step mode. Generic over the scheme: the scheme supplies density, force, prediction
+//! and wake-up; this class decides who is active, drifts and kicks.
+#pragma once
+
+#include "core/BadStateError.hpp"
+#include "core/Select.hpp"
+#include "hydro/HydroDriver.hpp"
+#include "integrate/TimeLine.hpp"
+#include "io/Params.hpp"
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace billow {
+
+//! Counters of the last step, for the progress line and the closing report.
+struct StepReport {
+    Index active = 0; //!< particles updated
+    int woken = 0;    //!< particles woken by the limiter
+};
+
+//! The time loop's state and step for scheme `Scheme` on `driver`'s particles.
+template <class Scheme>
+class KickDriftKick {
+public:
+    static constexpr int Dim = Scheme::dim; //!< dimension
+
+    //! Binds the scheme and the particles; `time` holds the step options.
+    KickDriftKick(Scheme& scheme, HydroDriver<Dim>& driver, const io::TimeParams& time)
+        : _scheme(scheme), _driver(driver), _time(time) {}
+
+    //! Starts a segment [t, t_next]: computes forces for everyone if this is the first one.
+    void beginSegment(double t, double t_next) {
+        _line.begin = t;
+        _line.length = t_next - t;
+        _ti_now = 0;
+        _max_ticks = maxTicks();
+        auto& p = _driver.particles();
+        if (!_started) {
+            _driver.rebuildNeighbors();
+            _scheme.initialise(_driver);
+            _started = true;
+            const auto all = everyone();
+            _scheme.force(_driver, all, _line);
+            check(all);
+            Kokkos::deep_copy(p.integer(Field::StepBegin), 0);
+            Kokkos::deep_copy(p.integer(Field::StepEnd), 0);
+            openSteps(all);
+            return;
+        }
+        // Every particle ended its step at the previous segment's end: reopen them all here.
+        Kokkos::deep_copy(p.integer(Field::StepBegin), 0);
+        Kokkos::deep_copy(p.integer(Field::StepEnd), 0);
+        openSteps(everyone());
+    }
+
+    //! Advances to the next time at which some particle's step ends; returns whether the
+    //! segment's end was reached (all particles synchronised there).
+    bool step() {
+        ScopedRegion region("billow::KickDriftKick::step");
+        auto& p = _driver.particles();
+        const auto step_end = p.integer(Field::StepEnd);
+        int ti_next = TimeLine::kTicks;
+        Kokkos::parallel_reduce(
+            "billow::KickDriftKick::nextTime", Kokkos::RangePolicy<ExecSpace>(0, p.nLocal()),
+            KOKKOS_LAMBDA(const Index i, int& m) { m = step_end(i) < m ? step_end(i) : m; },
+            Kokkos::Min<int>(ti_next));
+        drift((ti_next - _ti_now) * _line.tick());
+        _ti_now = ti_next;
+        ++_steps;
+
+        // A rebuild reorders the locals into new Views: fetch them again afterwards.
+        _driver.refreshNeighbors();
+        const auto end_now = p.integer(Field::StepEnd);
+        const int ti_now = _ti_now;
+        const auto active = selectIndices(
+            "billow::KickDriftKick::active", p.nLocal(),
+            KOKKOS_LAMBDA(const Index i) { return end_now(i) == ti_now; });
+        _report.active = static_cast<Index>(active.extent(0));
+        _scheme.density(_driver, active, _line, _ti_now);
+        _scheme.thermodynamics(_driver, active);
+        _scheme.force(_driver, active, _line);
+        closeKicks(active);
+        _scheme.thermodynamics(_driver, active);
+        check(active);
+        if (_ti_now == TimeLine::kTicks)
+            return true;
+        openSteps(active);
+        _report.woken = 0;
+        if (_time.wake_up && _time.step_mode == "block") {
+            // Fetched here: the density pass may have regrown the ghost storage.
+            const auto begin_now = p.integer(Field::StepBegin);
+            const auto inactive = selectIndices(
+                "billow::KickDriftKick::inactive", p.nLocal(),
+                KOKKOS_LAMBDA(const Index i) { return begin_now(i) != ti_now; });
+            if (inactive.extent(0) > 0)
+                _report.woken =
+                    _scheme.wakeUp(_driver, inactive, _line, _ti_now, _time.wake_up_factor);
+        }
+        return false;
+    }
+
+    //! Current simulated time.
+    double time() const { return _line.time(_ti_now); }
+    //! Steps taken so far.
+    long steps() const { return _steps; }
+    //! Counters of the last step.
+    const StepReport& report() const { return _report; }
+
+    // The phases below are public only because CUDA's extended lambdas may not live in
+    // private member functions.
+
+    //! Indices of all locals.
+    IndexView<> everyone() const {
+        return selectIndices(
+            "billow::KickDriftKick::all", _driver.particles().nLocal(),
+            KOKKOS_LAMBDA(const Index) { return true; });
+    }
+
+    //! The longest step: max_dt (else the whole segment), rounded down to a power of two.
+    int maxTicks() const {
+        int L = TimeLine::kTicks;
+        if (_time.max_dt > 0.0)
+            while (L > 1 && L * _line.tick() > _time.max_dt)
+                L >>= 1;
+        return L;
+    }
+
+    //! x += v_kick dt for everyone; v and the thermal variable are predicted with the last
+    //! derivatives, then the scheme predicts its own fields (rho, h, P ...).
+    void drift(double dt) {
+        ScopedRegion region("billow::KickDriftKick::drift");
+        auto& p = _driver.particles();
+        const auto x = p.x;
+        const auto v = p.v;
+        const auto v_kick = p.vector(Field::KickVelocity);
+        const auto a = p.vector(Field::Acceleration);
+        const auto q = p.scalar(_scheme.thermalField());
+        const auto q_dot = p.scalar(Field::ThermalRate);
+        Kokkos::parallel_for(
+            "billow::KickDriftKick::drift", Kokkos::RangePolicy<ExecSpace>(0, p.nLocal()),
+            KOKKOS_LAMBDA(const Index i) {
+                for (int d = 0; d < Dim; ++d) {
+                    x(i, d) += v_kick(i, d) * dt;
+                    v(i, d) += a(i, d) * dt;
+                }
+                q(i) += q_dot(i) * dt;
+            });
+        _scheme.predict(_driver, everyone(), dt);
+    }
+
+    //! End of step for `rows`: v = v_kick + a dt / 2 with the new derivatives.
+    void closeKicks(const IndexView<>& rows) {
+        auto& p = _driver.particles();
+        const auto v = p.v;
+        const auto v_kick = p.vector(Field::KickVelocity);
+        const auto a = p.vector(Field::Acceleration);
+        const auto q = p.scalar(_scheme.thermalField());
+        const auto q_kick = p.scalar(Field::KickThermal);
+        const auto q_dot = p.scalar(Field::ThermalRate);
+        const auto step_begin = p.integer(Field::StepBegin);
+        const double tick = _line.tick();
+        const int ti_now = _ti_now;
+        forEachIndex(
+            "billow::KickDriftKick::closingKick", rows, KOKKOS_LAMBDA(const Index i) {
+                const double half = 0.5 * (ti_now - step_begin(i)) * tick;
+                for (int d = 0; d < Dim; ++d)
+                    v(i, d) = v_kick(i, d) + a(i, d) * half;
+                q(i) = q_kick(i) + q_dot(i) * half;
+            });
+    }
+
+    //! Start of step for `rows`: new power-of-two steps, v_kick = v + a dt / 2.
+    void openSteps(const IndexView<>& rows) {
+        auto& p = _driver.particles();
+        const auto dt_limit = p.scalar(Field::TimeStepLimit);
+        const auto step_begin = p.integer(Field::StepBegin);
+        const auto step_end = p.integer(Field::StepEnd);
+        const double tick = _line.tick();
+        const int ti_now = _ti_now, max_ticks = _max_ticks;
+        const Index n = static_cast<Index>(rows.extent(0));
+        int shortest = max_ticks;
+        Kokkos::parallel_reduce(
+            "billow::KickDriftKick::assignSteps", Kokkos::RangePolicy<ExecSpace>(0, n),
+            KOKKOS_LAMBDA(const Index k, int& m) {
+                const Index i = rows(k);
+                const int L = stepTicks(dt_limit(i), tick, ti_now, max_ticks);
+                step_end(i) = L; // the length for now
+                m = L < m ? L : m;
+            },
+            Kokkos::Min<int>(shortest));
+        if (shortest == 0)
+            collapse(rows);
+        const bool global = _time.step_mode == "global";
+        const auto v = p.v;
+        const auto v_kick = p.vector(Field::KickVelocity);
+        const auto a = p.vector(Field::Acceleration);
+        const auto q = p.scalar(_scheme.thermalField());
+        const auto q_kick = p.scalar(Field::KickThermal);
+        const auto q_dot = p.scalar(Field::ThermalRate);
+        const auto div = p.scalar(Field::VelocityDivergence);
+        const auto div_previous = p.scalar(Field::PreviousDivergence);
+        forEachIndex(
+            "billow::KickDriftKick::openingKick", rows, KOKKOS_LAMBDA(const Index i) {
+                const int L = global ? shortest : step_end(i);
+                step_begin(i) = ti_now;
+                step_end(i) = ti_now + L;
+                const double half = 0.5 * L * tick;
+                for (int d = 0; d < Dim; ++d)
+                    v_kick(i, d) = v(i, d) + a(i, d) * half;
+                q_kick(i) = q(i) + q_dot(i) * half;
+                div_previous(i) = div(i);
+            });
+        ExecSpace().fence();
+    }
+
+    //! Throws BadStateError naming the first bad particle of `rows`.
+    void check(const IndexView<>& rows) const {
+        const auto [i, field] = _scheme.firstBadState(_driver, rows);
+        if (i < 0)
+            return;
+        ParticleId id = 0;
+        Kokkos::deep_copy(id, Kokkos::subview(_driver.particles().id, i));
+        std::ostringstream msg;
+        msg << "billow: particle id " << id << " has a bad " << field << " (NaN, infinite or "
+            << "out of range) at step " << _steps << ", t = " << time();
+        throw BadStateError(msg.str());
+    }
+
+    //! Throws BadStateError for a step shorter than one tick.
+    [[noreturn]] void collapse(const IndexView<>& rows) const {
+        const auto dt_limit = _driver.particles().scalar(Field::TimeStepLimit);
+        double dt_min = 0.0;
+        Kokkos::parallel_reduce(
+            "billow::KickDriftKick::dtMin",
+            Kokkos::RangePolicy<ExecSpace>(0, static_cast<Index>(rows.extent(0))),
+            KOKKOS_LAMBDA(const Index k, double& m) {
+                m = dt_limit(rows(k)) < m ? dt_limit(rows(k)) : m;
+            },
+            Kokkos::Min<double>(dt_min));
+        std::ostringstream msg;
+        msg << "billow: the time step collapsed to " << dt_min << " at t = " << time() << ", step "
+            << _steps << ": below 2^-30 of the output interval " << _line.length;
+        throw BadStateError(msg.str());
+    }
+
+private:
+    Scheme& _scheme;
+    HydroDriver<Dim>& _driver;
+    io::TimeParams _time;
+    TimeLine _line;
+    int _ti_now = 0;
+    int _max_ticks = TimeLine::kTicks;
+    long _steps = 0;
+    bool _started = false;
+    StepReport _report;
+};
+
+} // namespace billow

@@ -1,0 +1,66 @@
+//! \brief The Gresho-Chan vortex in 2D (Gresho & Chan 1990; SWIFT's setup): a stationary,
+//! pressure-supported vortex, so L1(v_phi - v_exact) at t = 1 is pure numerical error. It must
+//! fall with resolution for Wendland C6 at a high neighbour number, and beat the cubic spline at
+//! its usual neighbour number at equal resolution.
+#include "scenes/Gresho.hpp"
+#include "support/SceneRun.hpp"
+#include "support/Validation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+using namespace billow;
+using namespace billow::test;
+
+// Volume-weighted L1 of v_phi about the box centre (0.5, 0.5).
+double greshoL1(const SnapshotData& s) {
+    const auto& m = s["Masses"];
+    const auto& rho = s["Density"];
+    double err = 0.0, volume = 0.0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const double x = s.x[3 * i] - 0.5, y = s.x[3 * i + 1] - 0.5;
+        const double r = std::sqrt(x * x + y * y);
+        const double v_phi = r > 0.0 ? (-y * s.v[3 * i] + x * s.v[3 * i + 1]) / r : 0.0;
+        const double V = m[i] / rho[i];
+        err += V * std::abs(v_phi - scenes::greshoVelocity(r));
+        volume += V;
+    }
+    return err / volume;
+}
+
+std::string spacing(double dx) {
+    char s[64];
+    std::snprintf(s, sizeof(s), "scene.initial_conditions.spacing=%.17g", dx);
+    return s;
+}
+
+TEST(GreshoVortex, WendlandC6ConvergesAndBeatsTheCubicSpline) {
+    const std::vector<double> dx{1.0 / 24, 1.0 / 32, 1.0 / 48};
+    std::vector<double> l1;
+    for (std::size_t k = 0; k < dx.size(); ++k) {
+        const auto run =
+            runScene("gresho/gresho_2d.yaml", {spacing(dx[k]), "time.step_mode=global"},
+                     "gresho_wc6_" + std::to_string(k));
+        l1.push_back(greshoL1(run.final));
+        std::printf("Wendland C6, 60 neighbours, dx %.4f: L1(v_phi) %.4e (%.1f s)\n", dx[k],
+                    l1.back(), run.seconds);
+        EXPECT_LT(relativeMomentumError(run.final), 1e-12);
+    }
+    for (std::size_t k = 1; k < l1.size(); ++k)
+        EXPECT_LT(l1[k], l1[k - 1]) << "L1 must fall with resolution";
+    std::printf("Wendland C6 L1 slope %.3f\n", convergenceOrder(dx, l1));
+
+    const auto cubic = runScene("gresho/gresho_2d.yaml",
+                                {spacing(dx[1]), "time.step_mode=global",
+                                 "hydro.kernel=cubic_spline", "hydro.neighbours=20"},
+                                "gresho_cubic");
+    const double l1_cubic = greshoL1(cubic.final);
+    std::printf("cubic spline, 20 neighbours, dx %.4f: L1(v_phi) %.4e\n", dx[1], l1_cubic);
+    EXPECT_LT(l1[1], l1_cubic);
+}
+
+} // namespace
