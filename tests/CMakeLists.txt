@@ -17,7 +17,8 @@ add_executable(billow_unit_tests
   unit/Snapshot.cpp
   unit/Reduce.cpp
   unit/ExactRiemann.cpp
-  unit/SedovSolution.cpp)
+  unit/SedovSolution.cpp
+  unit/SphTerms.cpp)
 target_link_libraries(billow_unit_tests PRIVATE billow_test_main)
 gtest_discover_tests(billow_unit_tests PROPERTIES LABELS unit ENVIRONMENT OMP_PROC_BIND=false
                      DISCOVERY_TIMEOUT 60)

@@ -63,8 +63,8 @@ struct SphDensityPass {
         a.drho_dh = m(i) * k.dWdh;
         a.R = (div_previous(i) < 0.0 ? -1.0 : 1.0) * m(i) * k.W;
         a.div = 0.0;
-        for (int c = 0; c < 3; ++c)
-            a.curl[c] = 0.0;
+        for (int axis = 0; axis < 3; ++axis)
+            a.curl[axis] = 0.0;
         for (int d = 0; d < Dim; ++d) {
             a.vi[d] = v(i, d);
             a.grad_u[d] = 0.0;

@@ -39,7 +39,6 @@ enum class FieldKind {
     X(VelocityCurl, Scalar, "VelocityCurl")                                                        \
     X(BalsaraSwitch, Scalar, "BalsaraSwitch")                                                      \
     X(ViscosityAlpha, Scalar, "ViscosityAlpha")                                                    \
-    X(ShockIndicator, Scalar, "ShockIndicator")                                                    \
     X(ConductivityAlpha, Scalar, "ConductivityAlpha")
 
 //! Optional fields; positions, velocities, masses, h and IDs are always present.

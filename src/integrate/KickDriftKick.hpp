@@ -231,7 +231,8 @@ public:
     }
 
     //! Throws BadStateError for a step shorter than one tick.
-    [[noreturn]] void collapse(const IndexView<>& rows) const {
+    // Not [[noreturn]]: nvcc cannot name extended lambdas inside noreturn member functions.
+    void collapse(const IndexView<>& rows) const {
         const auto dt_limit = _driver.particles().scalar(Field::TimeStepLimit);
         double dt_min = 0.0;
         Kokkos::parallel_reduce(

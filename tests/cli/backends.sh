@@ -6,7 +6,7 @@
 # Usage: backends.sh BILLOW_A BILLOW_B
 source "$(dirname "$0")/common.sh"
 second="$2"
-args=(--set scene.box=[10.0,10.0,10.0] --set time.end=1.0 --set output.snapshot_every=0.5
+args=(--set scene.box=[10.0,10.0,10.0] --set time.end=2.0 --set output.snapshot_every=1.0
       --set output.progress=never)
 "$billow" run "${args[@]}" --set output.directory=a > a.log || fail "first binary: $(cat a.log)"
 "$second" run "${args[@]}" --set output.directory=b > b.log || fail "second binary: $(cat b.log)"

@@ -7,7 +7,7 @@ source "$(dirname "$0")/common.sh"
 grep -q "^Kokkos " info.txt || fail "info lacks the Kokkos version"
 grep -q "^ExecutionSpace " info.txt || fail "info lacks the execution space"
 
-small=(--set scene.box=[12.0,12.0,12.0] --set time.end=1.0 --set output.snapshot_every=0.5)
+small=(--set scene.box=[12.0,12.0,12.0] --set time.end=2.0 --set output.snapshot_every=1.0)
 OMP_NUM_THREADS=1 "$billow" run "${small[@]}" --set output.directory=one > one.log ||
     fail "run with 1 thread failed: $(cat one.log)"
 OMP_NUM_THREADS=2 "$billow" run "${small[@]}" --set output.directory=two > two.log ||
@@ -21,17 +21,19 @@ grep -qF "hydro: {scheme: sph" one.log || fail "resolved deck not logged at star
 "$billow" run "${small[@]}" --set output.directory=progress --set output.progress=always > progress.log
 grep -qE "^step 1 .*updates/s$" progress.log || fail "no plain progress line: $(cat progress.log)"
 grep -q $'\r' progress.log && fail "progress redraws with carriage returns when not on a terminal"
+steps=$(tail -1 one/diagnostics.csv | cut -d, -f2)
+[ "$steps" -ge 20 ] || fail "the thread comparison should cover at least 20 steps, ran $steps"
 cmp -s one/diagnostics.csv two/diagnostics.csv || fail "diagnostics differ between 1 and 2 threads"
 for k in 0000 0001 0002; do
     h5diff -q "one/snapshot_$k.hdf5" "two/snapshot_$k.hdf5" /PartType0 ||
         fail "snapshot_$k particle data differ between 1 and 2 threads"
 done
 # A snapshot is a valid IC file: restart from it with the same deck.
-# Without time.begin the run continues at the snapshot's Time (1.0).
+# Without time.begin the run continues at the snapshot's Time (2.0).
 "$billow" run "${small[@]}" --set output.directory=again \
     --set "scene.initial_conditions={file: one/snapshot_0002.hdf5}" \
-    --set time.end=1.5 > again.log || fail "snapshot rejected as IC: $(cat again.log)"
-grep -qE "^  begin: 1$" again/run.yaml || fail "restart did not start at the snapshot time: $(grep begin again/run.yaml)"
+    --set time.end=2.5 > again.log || fail "snapshot rejected as IC: $(cat again.log)"
+grep -qE "^  begin: 2$" again/run.yaml || fail "restart did not start at the snapshot time: $(grep begin again/run.yaml)"
 /usr/bin/python3 - <<'PY' || fail "SmoothingLength changed through a snapshot -> IC round trip"
 import h5py, numpy as np
 # Compared by particle: the restart reorders particles into its own cell order.
