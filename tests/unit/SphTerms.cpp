@@ -114,8 +114,8 @@ TEST(SphTerms, SmoothingLengthStepConvergesFromFarAndReportsANarrowSearch) {
     HBracket b{0.0, -1.0, 0.5};
     double n = 0.0, dn = 0.0;
     latticeSums<Kernel>(h, n, dn);
-    EXPECT_EQ(smoothingLengthStep<1>(h, neighbourNumber<1>(h, n),
-                                     neighbourNumberSlope<1>(h, n, dn), 5.0, 1e-10, b),
+    EXPECT_EQ(smoothingLengthStep<1>(h, neighbourNumber<1>(h, n), neighbourNumberSlope<1>(h, n, dn),
+                                     5.0, 1e-10, b),
               HStatus::NeedsWiderSearch);
 }
 
