@@ -27,6 +27,14 @@ IndexView<> selectIndices(const std::string& label, Index n, const Pred& pred) {
     return out;
 }
 
+//! The indices 0, 1, ..., n - 1 (every local particle as a row list).
+inline IndexView<> allIndices(const std::string& label, Index n) {
+    IndexView<> out(Kokkos::view_alloc(Kokkos::WithoutInitializing, label), n);
+    Kokkos::parallel_for(
+        label, Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const Index i) { out(i) = i; });
+    return out;
+}
+
 //! Runs f(i) for every i in `rows`.
 template <class F>
 void forEachIndex(const std::string& label, const IndexView<>& rows, const F& f) {

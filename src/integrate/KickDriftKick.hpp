@@ -115,9 +115,7 @@ public:
 
     //! Indices of all locals.
     IndexView<> everyone() const {
-        return selectIndices(
-            "billow::KickDriftKick::all", _driver.particles().nLocal(),
-            KOKKOS_LAMBDA(const Index) { return true; });
+        return allIndices("billow::KickDriftKick::all", _driver.particles().nLocal());
     }
 
     //! The longest step: max_dt (else the whole segment), rounded down to a power of two.

@@ -40,19 +40,7 @@ io::ParticleData generateGresho(io::SectionReader& r, const io::SceneParams& sce
     if (!(P0 >= 0.0))
         r.fail("background_pressure", "a pressure >= 0 (the pressure at the centre)");
 
-    std::array<long, 3> cells = {1, 1, 1};
-    std::array<double, 3> cell = {0.0, 0.0, 0.0};
-    for (int d = 0; d < 2; ++d) {
-        cells[d] = Impl::cellsAlong(r, "spacing", scene.box[d], spacing,
-                                    "the box length along dimension " + std::to_string(d));
-        cell[d] = spacing;
-    }
-    io::ParticleData p;
-    p.dimension = 2;
-    p.box = scene.box;
-    Impl::appendBlock(p, {0.0, 0.0, 0.0}, cell, cells, rho * spacing * spacing, 0.0,
-                      {0.0, 0.0, 0.0});
-    Impl::numberParticles(p);
+    io::ParticleData p = Impl::fillBox(r, scene, spacing, rho, 0.0, {0.0, 0.0, 0.0});
 
     const double xc = 0.5 * scene.box[0];
     const double yc = 0.5 * scene.box[1];

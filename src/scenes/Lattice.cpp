@@ -31,21 +31,10 @@ io::ParticleData generateLattice(io::SectionReader& r, const io::SceneParams& sc
         r.fail("jitter", "a fraction of the spacing in [0, 0.5)");
     const int seed = r.get("seed", 1);
 
-    std::array<long, 3> cells = {1, 1, 1};
-    std::array<double, 3> cell = {0.0, 0.0, 0.0};
     std::array<double, 3> v = {0.0, 0.0, 0.0};
-    for (int d = 0; d < dim; ++d) {
-        cells[d] = Impl::cellsAlong(r, "spacing", scene.box[d], spacing,
-                                    "the box length along dimension " + std::to_string(d));
-        cell[d] = spacing;
+    for (int d = 0; d < dim; ++d)
         v[d] = velocity[d];
-    }
-
-    io::ParticleData p;
-    p.dimension = dim;
-    p.box = scene.box;
-    Impl::appendBlock(p, {0.0, 0.0, 0.0}, cell, cells, rho * std::pow(spacing, dim), u, v);
-    Impl::numberParticles(p);
+    io::ParticleData p = Impl::fillBox(r, scene, spacing, rho, u, v);
     // Displacement in [-jitter, jitter) spacings per component: the counter-th draw of the
     // seed's stream, counter = 3 * index + component, so it depends on nothing but the seed.
     if (jitter > 0.0)

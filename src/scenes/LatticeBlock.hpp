@@ -3,6 +3,7 @@
 #pragma once
 
 #include "io/Deck.hpp"
+#include "io/Params.hpp"
 #include "io/ParticleData.hpp"
 
 #include <array>
@@ -76,6 +77,28 @@ inline void numberParticles(io::ParticleData& p) {
     p.ids.resize(p.size());
     for (std::size_t k = 0; k < p.size(); ++k)
         p.ids[k] = static_cast<std::int64_t>(k + 1);
+}
+
+//! The whole box of `scene` as one lattice of `spacing` (which must divide every box length,
+//! else the `spacing` key fails), particles of density `rho`, energy `u` and velocity `v`,
+//! with ids 1..N.
+inline io::ParticleData fillBox(const io::SectionReader& r, const io::SceneParams& scene,
+                                double spacing, double rho, double u,
+                                const std::array<double, 3>& v) {
+    const int dim = scene.dimension;
+    std::array<long, 3> cells = {1, 1, 1};
+    std::array<double, 3> cell = {0.0, 0.0, 0.0};
+    for (int d = 0; d < dim; ++d) {
+        cells[d] = cellsAlong(r, "spacing", scene.box[d], spacing,
+                              "the box length along dimension " + std::to_string(d));
+        cell[d] = spacing;
+    }
+    io::ParticleData p;
+    p.dimension = dim;
+    p.box = scene.box;
+    appendBlock(p, {0.0, 0.0, 0.0}, cell, cells, rho * std::pow(spacing, dim), u, v);
+    numberParticles(p);
+    return p;
 }
 
 //! The `counter`-th output (from 0) of splitmix64 seeded with `seed` (Steele, Lea & Flood 2014):

@@ -20,20 +20,12 @@ io::ParticleData generateSedov(io::SectionReader& r, const io::SceneParams& scen
     if (!(R > 0.0))
         r.fail("injection_radius", "a positive radius");
 
-    std::array<long, 3> cells = {1, 1, 1};
-    std::array<double, 3> cell = {0.0, 0.0, 0.0};
-    for (int d = 0; d < dim; ++d) {
-        cells[d] = Impl::cellsAlong(r, "spacing", scene.box[d], spacing,
-                                    "the box length along dimension " + std::to_string(d));
-        cell[d] = spacing;
-    }
-    const double mass = rho * std::pow(spacing, dim);
-    io::ParticleData p;
-    p.dimension = dim;
-    p.box = scene.box;
-    Impl::appendBlock(p, {0.0, 0.0, 0.0}, cell, cells, mass, P / ((scene.gamma - 1.0) * rho),
-                      {0.0, 0.0, 0.0});
-    Impl::numberParticles(p);
+    io::ParticleData p =
+        Impl::fillBox(r, scene, spacing, rho, P / ((scene.gamma - 1.0) * rho), {0.0, 0.0, 0.0});
+    const double mass = p.masses[0]; // fillBox makes at least one cell
+    long cells[3] = {1, 1, 1};       // fillBox checked that the spacing divides the box
+    for (int d = 0; d < dim; ++d)
+        cells[d] = std::lround(scene.box[d] / spacing);
 
     // Distances to the centre L/2 = n s / 2 in half spacings are integers, 2 c + 1 - n, so the
     // choice of particles is exact: r <= R, shells at exactly R included.

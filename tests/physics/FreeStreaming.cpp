@@ -80,8 +80,7 @@ void checkFreeStreaming(int cells, double n_ngb) {
     EXPECT_NEAR(kernels::neighbourNumber<Dim>(h, n_sum), n_ngb, 1e-8 * n_ngb);
     const double expected = exactLatticeDensity<Kernel>(a, ics.masses[0], h);
 
-    const IndexView<> all = selectIndices(
-        "test::all", driver.particles().nLocal(), KOKKOS_LAMBDA(const Index) { return true; });
+    const IndexView<> all = allIndices("test::all", driver.particles().nLocal());
     for (int step = 0; step <= 5; ++step) {
         if (step > 0) {
             driver.drift(0.7 * a); // not a lattice vector: positions leave the lattice sites

@@ -78,8 +78,7 @@ public:
         Kokkos::deep_copy(p.scalar(Field::ViscosityAlpha), _params.alpha);
         if constexpr (Conduction)
             Kokkos::deep_copy(p.scalar(Field::ConductivityAlpha), _params.alpha_c);
-        const IndexView<> all = selectIndices(
-            "billow::Sph::all", p.nLocal(), KOKKOS_LAMBDA(const Index) { return true; });
+        const IndexView<> all = allIndices("billow::Sph::all", p.nLocal());
         // The first density pass sees u: the deck and ICs give energies, not entropies.
         const bool entropy = _params.entropy;
         _params.entropy = false;
