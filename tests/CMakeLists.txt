@@ -2,7 +2,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(billow_test_main STATIC support/KokkosMain.cpp support/SceneRun.cpp)
+add_library(billow_test_main STATIC support/KokkosMain.cpp support/SceneRun.cpp
+            support/ShockTubeErrors.cpp)
 target_compile_definitions(billow_test_main PRIVATE BILLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(billow_test_main PUBLIC billow::core GTest::gtest billow_warnings)
 target_include_directories(billow_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -18,19 +19,22 @@ add_executable(billow_unit_tests
   unit/Reduce.cpp
   unit/ExactRiemann.cpp
   unit/SedovSolution.cpp
-  unit/SphTerms.cpp)
+  unit/SphTerms.cpp
+  unit/MfmTerms.cpp)
 target_link_libraries(billow_unit_tests PRIVATE billow_test_main)
 gtest_discover_tests(billow_unit_tests PROPERTIES LABELS unit ENVIRONMENT OMP_PROC_BIND=false
                      DISCOVERY_TIMEOUT 60)
 
-add_executable(billow_physics_tests physics/FreeStreaming.cpp physics/BadState.cpp)
+add_executable(billow_physics_tests physics/FreeStreaming.cpp physics/BadState.cpp
+               physics/MfmGradients.cpp)
 target_link_libraries(billow_physics_tests PRIVATE billow_test_main)
 gtest_discover_tests(billow_physics_tests PROPERTIES LABELS physics ENVIRONMENT OMP_PROC_BIND=false
                      DISCOVERY_TIMEOUT 60)
 
 # Full runs against exact solutions (seconds to a minute each): release builds only.
 add_executable(billow_validation_tests physics/SodShockTube.cpp physics/SedovBlast.cpp
-               physics/GreshoVortex.cpp physics/PairingInstability.cpp)
+               physics/GreshoVortex.cpp physics/PairingInstability.cpp
+               physics/MfmShockTubes.cpp)
 target_link_libraries(billow_validation_tests PRIVATE billow_test_main)
 # One at a time: each uses every core, and OpenMP teams sharing cores spin-wait each other
 # into slowdowns of 10x and more.

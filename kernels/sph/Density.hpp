@@ -23,19 +23,18 @@ struct SphDensityPass {
     using Vectors = Kokkos::View<double* [Dim], Mem>;
     using Ints = Kokkos::View<int*, Mem>;
 
-    SphParams params;            //!< options
-    double tick;                 //!< seconds per integer time unit (for the switch's dt)
-    int ti_now;                  //!< current integer time
-    Scalars m;                   //!< masses (locals and ghosts)
-    Vectors v;                   //!< velocities (locals and ghosts)
-    Scalars u;                   //!< specific energies (locals and ghosts; conduction only)
-    Scalars div_previous;        //!< div v of the previous evaluation (locals and ghosts)
-    Scalars thermal;             //!< A or u of the locals
-    Scalars h;                   //!< smoothing lengths (locals; written while iterating)
-    Scalars h_lo, h_hi, h_limit; //!< bracket of the h iteration (locals)
-    Ints status;                 //!< HStatus per local
-    Ints step_begin;             //!< start of the current step, integer time (locals)
-    Scalars c;                   //!< sound speeds of the last evaluation (locals and ghosts)
+    SphParams params;               //!< options
+    double tick;                    //!< seconds per integer time unit (for the switch's dt)
+    int ti_now;                     //!< current integer time
+    Scalars m;                      //!< masses (locals and ghosts)
+    Vectors v;                      //!< velocities (locals and ghosts)
+    Scalars u;                      //!< specific energies (locals and ghosts; conduction only)
+    Scalars div_previous;           //!< div v of the previous evaluation (locals and ghosts)
+    Scalars thermal;                //!< A or u of the locals
+    Scalars h;                      //!< smoothing lengths (locals; written while iterating)
+    HIteration<Dim, Mem> iteration; //!< h iteration state (its h is `h`)
+    Ints step_begin;                //!< start of the current step, integer time (locals)
+    Scalars c;                      //!< sound speeds of the last evaluation (locals and ghosts)
     Scalars rho, omega, div, curl, balsara, alpha, alpha_c; //!< outputs (locals)
 
     //! Per-particle sums, held in registers.
@@ -118,18 +117,9 @@ struct SphDensityPass {
 
     //! Accepts h and stores the density quantities, or proposes the next h.
     KOKKOS_INLINE_FUNCTION void finish(int i, const Accumulator& a) const {
-        double h_i = h(i);
-        HBracket b{h_lo(i), h_hi(i), h_limit(i)};
-        const HStatus s = smoothingLengthStep<Dim>(h_i, neighbourNumber<Dim>(h_i, a.n),
-                                                   neighbourNumberSlope<Dim>(h_i, a.n, a.dn_dh),
-                                                   params.neighbours, params.h_tolerance, b);
-        status(i) = static_cast<int>(s);
-        if (s != HStatus::Converged) {
-            h(i) = h_i;
-            h_lo(i) = b.lo;
-            h_hi(i) = b.hi;
+        double h_i;
+        if (!iteration.step(i, a.n, a.dn_dh, params.neighbours, params.h_tolerance, h_i))
             return;
-        }
         const double rho_i = a.rho;
         // Omega = 1 - dh/drho sum m dW/dh with h proportional to rho^(-1/d) (eq. 1.48).
         const double omega_i = 1.0 + h_i / (Dim * rho_i) * a.drho_dh;

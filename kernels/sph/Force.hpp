@@ -5,6 +5,7 @@
 #pragma once
 
 #include "Pair.hpp"
+#include "TimeStepLimit.hpp"
 #include "sph/ArtificialConductivity.hpp"
 #include "sph/ArtificialViscosity.hpp"
 #include "sph/SphParams.hpp"
@@ -126,16 +127,9 @@ struct SphForcePass {
         // Courant condition dt = C H / v_sig (eq. 2.20) and dt = sqrt(2 eta H / |a|), with H = 2h
         // the support radius (Gadget's h, for which the thesis' C = 0.15 was chosen).
         const double H_i = 2.0 * a.h_i;
-        double dt = a.v_sig > 0.0 ? params.courant * H_i / a.v_sig : 1e300;
-        if (a2 > 0.0) {
-            const double dt_a = math::sqrt(2.0 * params.acceleration_eta * H_i / math::sqrt(a2));
-            dt = dt_a < dt ? dt_a : dt;
-        }
-        // No neighbour may step more than neighbour_step_ratio times more often than i.
-        if (a.min_step > 0) {
-            const double dt_n = params.neighbour_step_ratio * a.min_step * tick;
-            dt = dt_n < dt ? dt_n : dt;
-        }
+        const double dt_courant = a.v_sig > 0.0 ? params.courant * H_i / a.v_sig : 1e300;
+        const double dt = stepLimit(dt_courant, a2, params.acceleration_eta, H_i, a.min_step,
+                                    params.neighbour_step_ratio, tick);
         dt_limit(i) = dt;
     }
 };

@@ -7,6 +7,8 @@
 #include "Math.hpp"
 #include "smoothing/SmoothingKernel.hpp"
 
+#include <Kokkos_Core.hpp>
+
 namespace billow::kernels {
 
 //! Where a particle's h iteration stands.
@@ -63,5 +65,34 @@ BILLOW_FUNCTION HStatus smoothingLengthStep(double& h, double N, double dN_dh, d
     h = next;
     return HStatus::Iterating;
 }
+
+//! The per-particle state of the h iteration that a density-like pass reads and writes: h, the
+//! bracket, the search limit and the status (the scratch comes from the driver's solver).
+template <int Dim, class Mem>
+struct HIteration {
+    Kokkos::View<double*, Mem> h;          //!< smoothing lengths (locals)
+    Kokkos::View<double*, Mem> h_lo, h_hi; //!< bracket (h_hi < 0: no upper bound yet)
+    Kokkos::View<double*, Mem> h_limit;    //!< largest h the list can evaluate
+    Kokkos::View<int*, Mem> status;        //!< HStatus per local
+
+    //! One step for particle i from n = sum_j W(r_ij, h_i) (self included) and sum dW/dh:
+    //! stores the status and the next h and bracket; returns true, with h_i the accepted h,
+    //! once the neighbour number is met.
+    KOKKOS_INLINE_FUNCTION bool step(int i, double n, double dn_dh, double N_ngb, double tolerance,
+                                     double& h_i) const {
+        h_i = h(i);
+        HBracket b{h_lo(i), h_hi(i), h_limit(i)};
+        const HStatus s =
+            smoothingLengthStep<Dim>(h_i, neighbourNumber<Dim>(h_i, n),
+                                     neighbourNumberSlope<Dim>(h_i, n, dn_dh), N_ngb, tolerance, b);
+        status(i) = static_cast<int>(s);
+        if (s == HStatus::Converged)
+            return true;
+        h(i) = h_i;
+        h_lo(i) = b.lo;
+        h_hi(i) = b.hi;
+        return false;
+    }
+};
 
 } // namespace billow::kernels

@@ -92,8 +92,11 @@ PreparedRun prepareRun(io::Deck& deck) {
     const io::ParticleData ics = loadInitialConditions(deck, run.config);
     const auto& c = run.config;
     // Options that change a pass' pair body select a compiled variant of the scheme.
-    const std::string variant =
-        c.hydro.scheme + (c.conductivity.mode != "off" ? "+conduction" : "");
+    std::string variant = c.hydro.scheme;
+    if (c.hydro.scheme == "sph" && c.conductivity.mode != "off")
+        variant += "+conduction";
+    if (c.hydro.scheme == "mfm" && c.mfm.riemann != "hllc")
+        variant += "+" + c.mfm.riemann;
     for (const auto& entry : compiledSimulations())
         if (variant == entry.scheme && c.hydro.kernel == entry.kernel &&
             c.scene.dimension == entry.dimension) {

@@ -39,7 +39,13 @@ enum class FieldKind {
     X(VelocityCurl, Scalar, "VelocityCurl")                                                        \
     X(BalsaraSwitch, Scalar, "BalsaraSwitch")                                                      \
     X(ViscosityAlpha, Scalar, "ViscosityAlpha")                                                    \
-    X(ConductivityAlpha, Scalar, "ConductivityAlpha")
+    X(ConductivityAlpha, Scalar, "ConductivityAlpha")                                              \
+    X(TotalEnergy, Scalar, "SpecificTotalEnergy")                                                  \
+    X(GradientMatrix, Tensor, "GradientMatrix")                                                    \
+    X(ConditionNumber, Scalar, "ConditionNumber")                                                  \
+    X(DensityGradient, Vector, "DensityGradient")                                                  \
+    X(PressureGradient, Vector, "PressureGradient")                                                \
+    X(VelocityGradient, Tensor, "VelocityGradient")
 
 //! Optional fields; positions, velocities, masses, h and IDs are always present.
 enum class Field : int {

@@ -12,7 +12,7 @@ const std::vector<std::string>& kernelNames() {
 }
 
 const std::vector<std::string>& schemeNames() {
-    static const std::vector<std::string> names{"sph"};
+    static const std::vector<std::string> names{"sph", "mfm"};
     return names;
 }
 
@@ -122,6 +122,27 @@ ConductivityParams ConductivityParams::read(Deck& deck) {
     return p;
 }
 
+MfmParams MfmParams::read(Deck& deck) {
+    MfmParams p;
+    SectionReader r(deck, "mfm");
+    p.limiter = r.choice("limiter", p.limiter, {"springel", "gizmo"});
+    p.riemann = r.choice("riemann", p.riemann, {"hllc", "exact"});
+    p.beta_min = r.get("beta_min", p.beta_min);
+    p.beta_max = r.get("beta_max", p.beta_max);
+    if (!(p.beta_min > 0.0 && p.beta_min <= p.beta_max))
+        r.fail("beta_min", "a number in (0, mfm.beta_max]");
+    if (!(p.beta_max <= 10.0))
+        r.fail("beta_max", "a number <= 10");
+    p.condition_critical = r.get("condition_critical", p.condition_critical);
+    if (!(p.condition_critical >= 1.0))
+        r.fail("condition_critical", "a number >= 1");
+    p.condition_danger = r.get("condition_danger", p.condition_danger);
+    if (!(p.condition_danger >= p.condition_critical))
+        r.fail("condition_danger", "a number >= mfm.condition_critical");
+    r.finish();
+    return p;
+}
+
 TimeParams TimeParams::read(Deck& deck) {
     TimeParams p;
     SectionReader r(deck, "time");
@@ -172,8 +193,8 @@ OutputParams OutputParams::read(Deck& deck) {
 }
 
 RunConfig RunConfig::read(Deck& deck) {
-    static const std::vector<std::string> sections{"scene",        "hydro", "viscosity",
-                                                   "conductivity", "time",  "output"};
+    static const std::vector<std::string> sections{"scene", "hydro", "viscosity", "conductivity",
+                                                   "mfm",   "time",  "output"};
     for (const auto& entry : deck.root()) {
         if (!entry.first.IsScalar())
             throw InputError(deck.where(entry.first) + "section names must be plain names");
@@ -184,13 +205,14 @@ RunConfig RunConfig::read(Deck& deck) {
         if (!known)
             throw InputError(
                 deck.where(entry.first) + "unknown section '" + name +
-                "'; allowed: scene | hydro | viscosity | conductivity | time | output");
+                "'; allowed: scene | hydro | viscosity | conductivity | mfm | time | output");
     }
     RunConfig c;
     c.scene = SceneParams::read(deck);
     c.hydro = HydroParams::read(deck);
     c.viscosity = ViscosityParams::read(deck);
     c.conductivity = ConductivityParams::read(deck);
+    c.mfm = MfmParams::read(deck);
     c.time = TimeParams::read(deck);
     c.output = OutputParams::read(deck);
     return c;

@@ -60,6 +60,19 @@ struct ConductivityParams {
     static ConductivityParams read(Deck& deck);
 };
 
+//! `mfm:` meshless finite mass (thesis section 1.3 and 2.4).
+struct MfmParams {
+    std::string limiter = "springel";  //!< springel (eq. 2.22-2.24) | gizmo (eq. 2.25-2.26)
+    std::string riemann = "hllc";      //!< hllc | exact
+    double beta_min = 1.0;             //!< beta_min of eq. 2.26
+    double beta_max = 2.0;             //!< beta_max of eq. 2.26
+    double condition_critical = 100.0; //!< N_cond^crit of eq. 2.26
+    double condition_danger = 1000.0;  //!< N_cond above which B_i becomes isotropic
+
+    //! Reads `mfm`.
+    static MfmParams read(Deck& deck);
+};
+
 //! `time:` integration span and step control.
 struct TimeParams {
     double begin = 0.0;                //!< start time (default: the IC file's Time, else 0)
@@ -95,6 +108,7 @@ struct RunConfig {
     HydroParams hydro;               //!< hydro section
     ViscosityParams viscosity;       //!< viscosity section
     ConductivityParams conductivity; //!< conductivity section
+    MfmParams mfm;                   //!< mfm section
     TimeParams time;                 //!< time section
     OutputParams output;             //!< output section
 

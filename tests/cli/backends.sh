@@ -12,9 +12,14 @@ args=(--set scene.box=[10.0,10.0,10.0] --set time.end=2.0 --set output.snapshot_
 "$second" run "${args[@]}" --set output.directory=b > b.log || fail "second binary: $(cat b.log)"
 echo "first:  $("$billow" info | grep ExecutionSpace)"
 echo "second: $("$second" info | grep ExecutionSpace)"
-cmp -s a/diagnostics.csv b/diagnostics.csv || fail "diagnostics.csv differ"
-for k in 0000 0001 0002; do
-    h5diff -q "a/snapshot_$k.hdf5" "b/snapshot_$k.hdf5" /PartType0 ||
-        fail "snapshot_$k particle data differ"
-done
+same_results a b
+# MFM (cubic spline, 32 neighbours) on the same deck.
+mfm=(--set hydro.scheme=mfm --set hydro.kernel=cubic_spline --set hydro.neighbours=32)
+"$billow" run "${args[@]}" "${mfm[@]}" --set output.directory=mfm_a > mfm_a.log ||
+    fail "first binary, MFM: $(cat mfm_a.log)"
+"$second" run "${args[@]}" "${mfm[@]}" --set output.directory=mfm_b > mfm_b.log ||
+    fail "second binary, MFM: $(cat mfm_b.log)"
+steps=$(tail -1 mfm_a/diagnostics.csv | cut -d, -f2)
+[ "$steps" -ge 20 ] || fail "the MFM comparison should cover at least 20 steps, ran $steps"
+same_results mfm_a mfm_b
 finish

@@ -14,3 +14,12 @@ finish() {
     fi
     echo "all checks passed"
 }
+# Bitwise equality of two run directories: diagnostics.csv and the particle data of
+# snapshots 0000-0002.
+same_results() {
+    cmp -s "$1/diagnostics.csv" "$2/diagnostics.csv" || fail "$1, $2: diagnostics.csv differ"
+    for k in 0000 0001 0002; do
+        h5diff -q "$1/snapshot_$k.hdf5" "$2/snapshot_$k.hdf5" /PartType0 ||
+            fail "$1, $2: snapshot_$k particle data differ"
+    done
+}

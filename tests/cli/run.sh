@@ -23,11 +23,16 @@ grep -qE "^step 1 .*updates/s$" progress.log || fail "no plain progress line: $(
 grep -q $'\r' progress.log && fail "progress redraws with carriage returns when not on a terminal"
 steps=$(tail -1 one/diagnostics.csv | cut -d, -f2)
 [ "$steps" -ge 20 ] || fail "the thread comparison should cover at least 20 steps, ran $steps"
-cmp -s one/diagnostics.csv two/diagnostics.csv || fail "diagnostics differ between 1 and 2 threads"
-for k in 0000 0001 0002; do
-    h5diff -q "one/snapshot_$k.hdf5" "two/snapshot_$k.hdf5" /PartType0 ||
-        fail "snapshot_$k particle data differ between 1 and 2 threads"
-done
+same_results one two
+# The same for MFM (cubic spline, 32 neighbours): its flux pass is gather-form too.
+mfm=(--set hydro.scheme=mfm --set hydro.kernel=cubic_spline --set hydro.neighbours=32)
+OMP_NUM_THREADS=1 "$billow" run "${small[@]}" "${mfm[@]}" --set output.directory=mfm_one > mfm_one.log ||
+    fail "MFM run with 1 thread failed: $(cat mfm_one.log)"
+OMP_NUM_THREADS=2 "$billow" run "${small[@]}" "${mfm[@]}" --set output.directory=mfm_two > mfm_two.log ||
+    fail "MFM run with 2 threads failed: $(cat mfm_two.log)"
+steps=$(tail -1 mfm_one/diagnostics.csv | cut -d, -f2)
+[ "$steps" -ge 20 ] || fail "the MFM thread comparison should cover at least 20 steps, ran $steps"
+same_results mfm_one mfm_two
 # A snapshot is a valid IC file: restart from it with the same deck.
 # Without time.begin the run continues at the snapshot's Time (2.0).
 "$billow" run "${small[@]}" --set output.directory=again \

@@ -75,4 +75,24 @@ TEST(SedovBlast, EnergyWithGlobalSteps) {
     EXPECT_LT(relativeMomentumError(run.final), 1e-12);
 }
 
+// MFM with the thesis' kernel (cubic spline, 32 neighbours) and global steps: the shock radius
+// within 3% of the similarity solution's, energy conserved to round-off by the pairwise fluxes
+// (the u = e - v^2/2 floor never acts: the cold gas has v = 0 until the shock arrives).
+TEST(SedovBlast, MfmShockRadiusAndEnergyConservation) {
+    const analysis::SedovSolution exact(3, 5.0 / 3.0, 1.0, 1.0);
+    const auto run = runScene("mfm/sedov_3d.yaml", {}, "sedov_mfm_global");
+    const double R = shockRadius(run.final, exact);
+    const double R_exact = exact.shockRadius(run.final.time);
+    std::printf("MFM global steps: shock radius %.4f (exact %.4f), energy error %.3e, %.1f s\n", R,
+                R_exact, relativeEnergyError(run), run.seconds);
+    EXPECT_NEAR(R, R_exact, 0.03 * R_exact);
+    EXPECT_LT(relativeEnergyError(run), 1e-12);
+    EXPECT_LT(relativeMomentumError(run.final), 1e-12);
+    // Block steps exchange each pair's flux at each side's own steps, so they do not conserve
+    // energy (1.2% here, docs/schemes/mfm.md): reported, not asserted.
+    const auto block = runScene("mfm/sedov_3d.yaml", {"time.step_mode=block"}, "sedov_mfm_block");
+    std::printf("MFM block steps: shock radius %.4f, energy error %.3e, %.1f s\n",
+                shockRadius(block.final, exact), relativeEnergyError(block), block.seconds);
+}
+
 } // namespace

@@ -4,6 +4,7 @@
 //! and conservation.
 #include "analysis/ShockTube.hpp"
 #include "support/SceneRun.hpp"
+#include "support/ShockTubeErrors.hpp"
 #include "support/Validation.hpp"
 
 #include <gtest/gtest.h>
@@ -16,50 +17,10 @@ namespace {
 using namespace billow;
 using namespace billow::test;
 
-struct SodErrors {
-    double rho = 0.0, v = 0.0, P = 0.0;      // volume-weighted L1 over |x - x0| < 0.5
-    double plateau_P = 0.0, plateau_v = 0.0; // means between contact and shock
-};
+const kernels::riemann::Primitive1d kSodLeft{1.0, 0.0, 1.0}, kSodRight{0.125, 0.0, 0.1};
 
-SodErrors sodErrors(const SnapshotData& s, double gamma, double x0) {
-    const analysis::ShockTube exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, gamma, x0);
-    const double t = s.time;
-    const auto& star = exact.star();
-    // Contact at x0 + u* t; the shock moves at S = u_R + a_R sqrt((g+1)/(2g) p*/p_R + (g-1)/(2g)).
-    const double a_R = std::sqrt(gamma * 0.1 / 0.125);
-    const double S =
-        a_R * std::sqrt((gamma + 1) / (2 * gamma) * star.p / 0.1 + (gamma - 1) / (2 * gamma));
-    const double x_contact = x0 + star.u * t, x_shock = x0 + S * t;
-    // The plateau's middle half: the contact and the shock are each smeared over a few h.
-    const double lo = x_contact + 0.25 * (x_shock - x_contact);
-    const double hi = x_shock - 0.25 * (x_shock - x_contact);
-    const auto& m = s["Masses"];
-    const auto& rho = s["Density"];
-    const auto& P = s["Pressure"];
-    SodErrors e;
-    double volume = 0.0, plateau_volume = 0.0;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        const double x = s.x[3 * i];
-        const double V = m[i] / rho[i];
-        if (std::abs(x - x0) < 0.5) {
-            const auto w = exact.at(x, t);
-            e.rho += V * std::abs(rho[i] - w.rho);
-            e.v += V * std::abs(s.v[3 * i] - w.u);
-            e.P += V * std::abs(P[i] - w.p);
-            volume += V;
-        }
-        if (x > lo && x < hi) {
-            e.plateau_P += V * P[i];
-            e.plateau_v += V * s.v[3 * i];
-            plateau_volume += V;
-        }
-    }
-    e.rho /= volume;
-    e.v /= volume;
-    e.P /= volume;
-    e.plateau_P /= plateau_volume;
-    e.plateau_v /= plateau_volume;
-    return e;
+TubeErrors sodErrors(const SnapshotData& s, double gamma, double x0) {
+    return tubeErrors(s, kSodLeft, kSodRight, gamma, x0);
 }
 
 void checkSod(const std::string& deck, double gamma, const std::vector<double>& spacings,

@@ -1,0 +1,232 @@
+//! \brief The MFM flux pass (thesis eq. 1.86; Hopkins 2015 section 2.3): for each pair, the
+//! face area A_ij, the primitives reconstructed to the face in the face's frame, a Riemann
+//! problem along A_ij, and the fluxes of a face that moves with the contact (meshless finite
+//! mass: no mass flux, momentum flux p* A_ij, energy flux p* (S* |A_ij| + v_face . A_ij)).
+//! Also the signal-velocity Courant limit of the time step.
+#pragma once
+
+#include "Pair.hpp"
+#include "TimeStepLimit.hpp"
+#include "linalg/SmallMatrix.hpp"
+#include "mfm/EffectiveFace.hpp"
+#include "mfm/MfmParams.hpp"
+#include "mfm/Reconstruct.hpp"
+#include "riemann/Solvers.hpp"
+
+#include <Kokkos_Core.hpp>
+
+#include <cstdint>
+
+namespace billow::kernels {
+
+//! x^(1/Dim).
+template <int Dim>
+BILLOW_FUNCTION double dimensionRoot(double x) {
+    if (Dim == 1)
+        return x;
+    if (Dim == 2)
+        return math::sqrt(x);
+    return math::cbrt(x);
+}
+
+//! Primitives on one side of a face, in the lab frame.
+template <int Dim>
+struct FaceSide {
+    double rho;    //!< density
+    double P;      //!< pressure
+    double v[Dim]; //!< velocity
+};
+
+//! Gather pass over j with r < max(2 h_i, 2 h_j) (a symmetric list). Each pair is computed in
+//! the order of the particles' IDs (the lower ID is the left state), so i's and j's passes do
+//! the same arithmetic and the rates are exact negatives of each other: momentum and energy
+//! are conserved to round-off with global steps.
+template <class Kernel, class Riemann, class Mem>
+struct MfmFluxPass {
+    static constexpr int Dim = Kernel::dim; //!< dimension
+    using Scalars = Kokkos::View<double*, Mem>;
+    using Vectors = Kokkos::View<double* [Dim], Mem>;
+    using Tensors = Kokkos::View<double* [Dim][Dim], Mem>;
+    using Ints = Kokkos::View<int*, Mem>;
+    using Ids = Kokkos::View<std::int64_t*, Mem>;
+
+    MfmParams params;            //!< options
+    double tick;                 //!< seconds per integer time unit
+    Scalars m, h, rho, P, c;     //!< locals and ghosts
+    Vectors v, grad_rho, grad_P; //!< locals and ghosts
+    Tensors B, grad_v;           //!< locals and ghosts
+    Ids id;                      //!< particle IDs, locals and ghosts
+    Ints step_begin, step_end;   //!< current steps, locals and ghosts
+    Vectors acceleration;        //!< output dv/dt (locals)
+    Scalars rate;                //!< output de/dt of the specific total energy (locals)
+    Scalars signal;              //!< output max_j v_sig,ij (locals)
+    Scalars dt_limit;            //!< output time-step limit (locals)
+
+    //! Per-particle sums, held in registers.
+    struct Accumulator {
+        double dp[Dim]; //!< d(m v)/dt
+        double dE;      //!< d(m e)/dt
+        double v_sig;   //!< largest pair signal velocity
+        int min_step;   //!< shortest current step among the neighbours
+        double vi[Dim]; //!< v_i
+        double h_i, c_i;
+    };
+
+    //! Loads i's state.
+    KOKKOS_INLINE_FUNCTION void begin(int i, Accumulator& a) const {
+        for (int d = 0; d < Dim; ++d) {
+            a.dp[d] = 0.0;
+            a.vi[d] = v(i, d);
+        }
+        a.dE = 0.0;
+        a.h_i = h(i);
+        a.c_i = c(i);
+        a.v_sig = 2.0 * a.c_i;
+        a.min_step = step_end(i) - step_begin(i);
+    }
+
+    //! B of particle k.
+    KOKKOS_INLINE_FUNCTION SmallMatrix<Dim> matrixOf(int k) const {
+        SmallMatrix<Dim> M;
+        for (int r = 0; r < Dim; ++r)
+            for (int col = 0; col < Dim; ++col)
+                M.a[r][col] = B(k, r, col);
+        return M;
+    }
+
+    //! The primitives of k extrapolated by s (limited gradients).
+    KOKKOS_INLINE_FUNCTION FaceSide<Dim> sideOf(int k, const double (&s)[Dim]) const {
+        FaceSide<Dim> w;
+        double g_rho[Dim], g_P[Dim];
+        for (int d = 0; d < Dim; ++d) {
+            g_rho[d] = grad_rho(k, d);
+            g_P[d] = grad_P(k, d);
+        }
+        w.rho = reconstruct(rho(k), g_rho, s);
+        w.P = reconstruct(P(k), g_P, s);
+        for (int d = 0; d < Dim; ++d) {
+            double g_v[Dim];
+            for (int e = 0; e < Dim; ++e)
+                g_v[e] = grad_v(k, d, e);
+            w.v[d] = reconstruct(v(k, d), g_v, s);
+        }
+        return w;
+    }
+
+    //! First-order rho and P of k on a side where the reconstruction left either <= 0.
+    KOKKOS_INLINE_FUNCTION void keepPositive(FaceSide<Dim>& w, int k) const {
+        if (!(w.rho > 0.0) || !(w.P > 0.0)) {
+            w.rho = rho(k);
+            w.P = P(k);
+        }
+    }
+
+    //! GIZMO's pairwise limiter on one side: k's face values against the pair (k, l).
+    KOKKOS_INLINE_FUNCTION void limitPairwise(FaceSide<Dim>& w, int k, int l, double f) const {
+        const double p1 = params.pairwise_psi1, p2 = params.pairwise_psi2;
+        w.rho = pairwiseLimit(w.rho, rho(k), rho(l), f, p1, p2);
+        w.P = pairwiseLimit(w.P, P(k), P(l), f, p1, p2);
+        for (int d = 0; d < Dim; ++d)
+            w.v[d] = pairwiseLimit(w.v[d], v(k, d), v(l, d), f, p1, p2);
+    }
+
+    //! Momentum and energy fluxes from a to b through their face; dx_ab = x_b - x_a, and W_a,
+    //! W_b the kernel at r with h_a, h_b. Returns false when the face has no area.
+    KOKKOS_INLINE_FUNCTION bool faceFlux(int a, int b, const double (&dx_ab)[Dim], double W_a,
+                                         double W_b, double (&F_p)[Dim], double& F_E) const {
+        double A[Dim];
+        faceArea(matrixOf(a), W_a, rho(a) / m(a), matrixOf(b), W_b, rho(b) / m(b), dx_ab, A);
+        double A2 = 0.0;
+        for (int d = 0; d < Dim; ++d)
+            A2 += A[d] * A[d];
+        if (!(A2 > 0.0))
+            return false;
+        const double A_norm = math::sqrt(A2);
+        const double f = faceFraction(h(a), h(b));
+        double s_a[Dim], s_b[Dim];
+        for (int d = 0; d < Dim; ++d) {
+            s_a[d] = f * dx_ab[d];
+            s_b[d] = s_a[d] - dx_ab[d];
+        }
+        FaceSide<Dim> L = sideOf(a, s_a), R = sideOf(b, s_b);
+        if (params.gizmo_limiter) {
+            limitPairwise(L, a, b, f);
+            limitPairwise(R, b, a, 1.0 - f);
+        }
+        // Positivity: a side whose rho or P would not be positive falls back to first order.
+        keepPositive(L, a);
+        keepPositive(R, b);
+        // The face frame moves with the interpolated particle velocity.
+        double u_L = 0.0, u_R = 0.0, v_face_A = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+            const double v_face = v(a, d) + f * (v(b, d) - v(a, d));
+            const double n_d = A[d] / A_norm;
+            u_L += (L.v[d] - v_face) * n_d;
+            u_R += (R.v[d] - v_face) * n_d;
+            v_face_A += v_face * A[d];
+        }
+        const auto star = Riemann::contact({L.rho, u_L, L.P}, {R.rho, u_R, R.P}, params.eos.gamma);
+        for (int d = 0; d < Dim; ++d)
+            F_p[d] = star.p * A[d];
+        F_E = star.p * (star.u * A_norm + v_face_A);
+        return true;
+    }
+
+    //! Adds the pair (i, j).
+    KOKKOS_INLINE_FUNCTION void interact(int i, int j, const PairGeometry<Dim>& pair,
+                                         Accumulator& a) const {
+        if (!(pair.r > 0.0))
+            return;
+        const double h_j = h(j);
+        const double W_i = Kernel::W(pair.r, a.h_i);
+        const double W_j = Kernel::W(pair.r, h_j);
+        if (W_i == 0.0 && W_j == 0.0) // outside both supports: list padding
+            return;
+        // Canonical order: the lower ID is a; pair.dx = x_i - x_j.
+        const bool i_is_a = id(i) < id(j);
+        double dx_ab[Dim];
+        for (int d = 0; d < Dim; ++d)
+            dx_ab[d] = i_is_a ? -pair.dx[d] : pair.dx[d];
+        double F_p[Dim], F_E = 0.0;
+        const bool has_face = i_is_a ? faceFlux(i, j, dx_ab, W_i, W_j, F_p, F_E)
+                                     : faceFlux(j, i, dx_ab, W_j, W_i, F_p, F_E);
+        if (has_face) {
+            // d(V U)_i/dt = -F_ij . A_ij (eq. 1.86): outflow for a, inflow for b.
+            const double sign = i_is_a ? -1.0 : 1.0;
+            for (int d = 0; d < Dim; ++d)
+                a.dp[d] += sign * F_p[d];
+            a.dE += sign * F_E;
+        }
+        // Signal velocity c_i + c_j - min(0, v_ij . r_hat) (GIZMO's, beta = 1 of eq. 2.13).
+        double w = 0.0;
+        for (int d = 0; d < Dim; ++d)
+            w += (a.vi[d] - v(j, d)) * pair.dx[d];
+        w /= pair.r;
+        const double v_sig = a.c_i + c(j) - (w < 0.0 ? w : 0.0);
+        a.v_sig = v_sig > a.v_sig ? v_sig : a.v_sig;
+        const int step_j = step_end(j) - step_begin(j);
+        a.min_step = (step_j > 0 && (a.min_step <= 0 || step_j < a.min_step)) ? step_j : a.min_step;
+    }
+
+    //! Stores the derivatives and the time-step limit.
+    KOKKOS_INLINE_FUNCTION void finish(int i, const Accumulator& a) const {
+        const double m_i = m(i);
+        double a2 = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+            const double acc = a.dp[d] / m_i;
+            acceleration(i, d) = acc;
+            a2 += acc * acc;
+        }
+        rate(i) = a.dE / m_i;
+        signal(i) = a.v_sig;
+        // Courant condition on the particle's own size L_i = V_i^(1/d) (GIZMO's dt = 2 C L /
+        // v_sig).
+        const double L_i = dimensionRoot<Dim>(m_i / rho(i));
+        const double dt_courant = a.v_sig > 0.0 ? 2.0 * params.courant * L_i / a.v_sig : 1e300;
+        const double dt = stepLimit(dt_courant, a2, params.acceleration_eta, 2.0 * a.h_i,
+                                    a.min_step, params.neighbour_step_ratio, tick);
+        dt_limit(i) = dt;
+    }
+};
+
+} // namespace billow::kernels

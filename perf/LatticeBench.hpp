@@ -1,0 +1,122 @@
+//! \brief The benchmark scene shared by the scheme benchmarks: the thesis' KHI lattice geometry,
+//! a jittered periodic lattice with the Beck et al. box's 8 particle layers in z and x, y cut to
+//! reach ~10^5 particles (112 x 112 x 8; at 295 neighbours the support then still fits the
+//! 8-layer height), with the KHI's shear of +-0.1 of the sound speed in two layers. One scene
+//! per neighbour number is cached between benchmarks; counters report pairs and particle
+//! updates per second and resident bytes per particle.
+#pragma once
+
+#include "integrate/KickDriftKick.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <random>
+#include <type_traits>
+
+namespace billow::bench {
+
+//! The lattice, its driver and an integrator for scheme `Scheme`, with global steps.
+template <class Scheme>
+struct LatticeScene {
+    using Kernel = typename Scheme::KernelType;
+    io::RunConfig config;                              //!< options (defaults + n_ngb)
+    std::unique_ptr<Scheme> scheme;                    //!< the scheme
+    std::unique_ptr<HydroDriver<3>> driver;            //!< particles and lists
+    std::unique_ptr<KickDriftKick<Scheme>> integrator; //!< time loop
+    IndexView<> all;                                   //!< every local
+
+    //! Builds the lattice and takes the first force evaluation.
+    explicit LatticeScene(double n_ngb) {
+        const int nx = 112, ny = 112, nz = 8;
+        io::ParticleData ics;
+        ics.dimension = 3;
+        ics.box = {double(nx), double(ny), double(nz)};
+        std::mt19937 rng(1);
+        std::uniform_real_distribution<double> jitter(-0.1, 0.1);
+        for (int k = 0; k < nx * ny * nz; ++k) {
+            const int c[3] = {k % nx, (k / nx) % ny, k / (nx * ny)};
+            for (int d = 0; d < 3; ++d)
+                ics.coordinates.push_back(c[d] + 0.5 + jitter(rng));
+            ics.velocities.insert(ics.velocities.end(), {c[1] < ny / 2 ? -0.1 : 0.1, 0.0, 0.0});
+            ics.masses.push_back(1.0);
+            ics.internal_energy.push_back(1.0);
+            ics.ids.push_back(k + 1);
+        }
+        config.scene.gamma = 5.0 / 3.0;
+        config.hydro.neighbours = n_ngb;
+        config.time.step_mode = "global";
+        scheme = std::make_unique<Scheme>(config);
+        Box<3> box;
+        for (int d = 0; d < 3; ++d)
+            box.length[d] = ics.box[d];
+        const double h = Kernel::hForNeighbours(n_ngb, 1.0);
+        driver = std::make_unique<HydroDriver<3>>(
+            box, particlesFromHost<3>(ics, scheme->fields(), h), 0.1, Scheme::criterion);
+        integrator = std::make_unique<KickDriftKick<Scheme>>(*scheme, *driver, config.time);
+        integrator->beginSegment(0.0, 1e3);
+        all = integrator->everyone();
+    }
+
+    //! Local particles.
+    Index n() const { return driver->particles().nLocal(); }
+    //! Stored pairs of the neighbour list.
+    double pairs() const { return static_cast<double>(driver->neighbors().pairs()); }
+    //! Particle fields (locals and ghosts) and the neighbour list, per local particle.
+    double bytesPerParticle() const {
+        double bytes = 0.0;
+        auto& p = driver->particles();
+        p.forEachView([&](const auto& view, FieldMask) {
+            bytes += view.span() * sizeof(typename std::decay_t<decltype(view)>::value_type);
+        });
+        bytes += driver->neighbors().neighbors.span() * sizeof(Index);
+        bytes += driver->neighbors().offsets.span() * sizeof(std::size_t);
+        return bytes / n();
+    }
+};
+
+//! The cached scene of scheme `Scheme` (one at a time: the benchmarks run in order).
+template <class Scheme>
+struct SceneCache {
+    static inline std::unique_ptr<LatticeScene<Scheme>> scene; //!< current scene
+    static inline double n_ngb = 0.0;                          //!< its neighbour number
+};
+
+//! The scene for `n_ngb` neighbours, rebuilt only when the neighbour number changes.
+template <class Scheme>
+LatticeScene<Scheme>& latticeScene(double n_ngb) {
+    using Cache = SceneCache<Scheme>;
+    if (!Cache::scene || Cache::n_ngb != n_ngb) {
+        Cache::scene.reset();
+        Cache::scene = std::make_unique<LatticeScene<Scheme>>(n_ngb);
+        Cache::n_ngb = n_ngb;
+    }
+    return *Cache::scene;
+}
+
+//! Rates and sizes of one benchmark; `pairs` = 0 leaves out the pair rate.
+template <class Scheme>
+void reportCounters(benchmark::State& state, LatticeScene<Scheme>& s, double pairs) {
+    state.counters["updates_per_s"] =
+        benchmark::Counter(s.n(), benchmark::Counter::kIsIterationInvariantRate);
+    if (pairs > 0.0)
+        state.counters["pairs_per_s"] =
+            benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["list_neighbours"] = s.pairs() / s.n();
+    state.counters["bytes_per_particle"] = s.bytesPerParticle();
+    state.counters["threads"] = ExecSpace().concurrency();
+}
+
+//! Benchmark main for the schemes `Schemes`: the cached scene holds Views, so it is freed before
+//! Kokkos finalizes.
+template <class... Schemes>
+int runBenchmarks(int argc, char** argv) {
+    Kokkos::ScopeGuard kokkos(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    (SceneCache<Schemes>::scene.reset(), ...);
+    return 0;
+}
+
+} // namespace billow::bench
