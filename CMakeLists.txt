@@ -61,7 +61,8 @@ configure_file(src/app/DefaultDeck.hpp.in ${PROJECT_BINARY_DIR}/generated/app/De
 set(BILLOW_KERNELS CubicSplineDef QuinticSplineDef WendlandC2Def WendlandC4Def WendlandC6Def
     CACHE STRING "Kernel definitions to instantiate")
 set(BILLOW_DIMENSIONS 1 2 3 CACHE STRING "Dimensions to instantiate")
-# Each scheme variant: its header and its type, with @KERNEL@ standing for the kernel type.
+# Each scheme variant: its header and its type, with @KERNEL@ standing for the kernel type, and
+# optionally the only kernels it is built for.
 set(BILLOW_SCHEMES sph sph_conduction mfm mfm_exact)
 set(BILLOW_SCHEME_sph_HEADER hydro/sph/SphScheme.hpp)
 set(BILLOW_SCHEME_sph_TYPE "SphScheme<@KERNEL@, false>")
@@ -71,6 +72,8 @@ set(BILLOW_SCHEME_mfm_HEADER hydro/mfm/MfmScheme.hpp)
 set(BILLOW_SCHEME_mfm_TYPE "MfmScheme<@KERNEL@, kernels::riemann::HllcSolver>")
 set(BILLOW_SCHEME_mfm_exact_HEADER hydro/mfm/MfmScheme.hpp)
 set(BILLOW_SCHEME_mfm_exact_TYPE "MfmScheme<@KERNEL@, kernels::riemann::ExactSolver>")
+# The exact solver is the reference, several times HLLC's cost: only the thesis' MFM kernels.
+set(BILLOW_SCHEME_mfm_exact_KERNELS CubicSplineDef WendlandC6Def)
 set(BILLOW_INSTANTIATIONS)
 set(registry_includes "")
 set(registry_entries "")
@@ -80,6 +83,9 @@ foreach(scheme IN LISTS BILLOW_SCHEMES)
     string(APPEND registry_includes "#include \"${header}\"\n")
   endif()
   foreach(kernel IN LISTS BILLOW_KERNELS)
+    if(DEFINED BILLOW_SCHEME_${scheme}_KERNELS AND NOT kernel IN_LIST BILLOW_SCHEME_${scheme}_KERNELS)
+      continue()
+    endif()
     foreach(dim IN LISTS BILLOW_DIMENSIONS)
       string(REPLACE "@KERNEL@" "kernels::SmoothingKernel<kernels::${kernel}, ${dim}>" type
              "${BILLOW_SCHEME_${scheme}_TYPE}")

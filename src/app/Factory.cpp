@@ -103,7 +103,7 @@ PreparedRun prepareRun(io::Deck& deck) {
             run.sim = entry.make(c, deck, ics);
             return run;
         }
-    throw InputError(deck.name() + ": this build of billow has no " + c.hydro.scheme +
+    throw InputError(deck.name() + ": this build of billow has no " + variant +
                      " scheme with kernel " + c.hydro.kernel + " in " +
                      std::to_string(c.scene.dimension) +
                      "D (CMake options BILLOW_KERNELS and BILLOW_DIMENSIONS choose what is built)");

@@ -54,6 +54,12 @@ expect_ic_error missing_ic nowhere.hdf5 "missing or not an HDF5 file"
 good too_wide | sed 's/neighbours: 20/neighbours: 2000/' > too_wide.yaml
 expect_error too_wide "too_wide.yaml" "exceeds the periodic box length" "hydro.neighbours"
 
+# MFM's options are checked like any other; the exact-solver variant exists for two kernels.
+good mfm_limiter | sed 's/^time: {end: 0.1}/mfm: {limiter: minmod}\ntime: {end: 0.1}/' > mfm_limiter.yaml
+expect_error mfm_limiter "mfm_limiter.yaml" "mfm.limiter" "springel" "gizmo"
+good mfm_exact | sed 's/^hydro: {/hydro: {scheme: mfm, /; s/kernel: [a-z_0-9]*/kernel: quintic_spline/; s/^time: {end: 0.1}/mfm: {riemann: exact}\ntime: {end: 0.1}/' > mfm_exact.yaml
+expect_error mfm_exact "mfm_exact.yaml" "no mfm+exact scheme with kernel quintic_spline"
+
 good duplicate | sed 's/^time: {end: 0.1}/time: {end: 0.1, end: 0.2}/' > duplicate.yaml
 expect_error duplicate "duplicate.yaml:6:" "time.end' appears twice"
 

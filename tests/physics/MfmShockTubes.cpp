@@ -77,12 +77,12 @@ TEST(MfmShockTube, OneDimensionalSodBeatsSph) {
 // SWIFT's 3D tube with the thesis' MFM kernel (cubic spline, 32 neighbours) at 200 particles per
 // unit length in a narrow periodic channel (the lattice tube is planar). At 40-56 per unit length
 // the plateau holds three or four ringing planes and misses 1% by a few per cent for any scheme.
+// (The default Springel limiter only: 45 s a run; the GIZMO limiter meets the same bar,
+// docs/schemes/mfm.md, and is exercised by the 1D tubes.)
 TEST(MfmShockTube, ThreeDimensionalSodPlateau) {
-    for (const std::string limiter : {"springel", "gizmo"}) {
-        const auto mfm = runTube("mfm/sod_3d_channel.yaml", {"mfm.limiter=" + limiter},
-                                 "mfm_sod3d_" + limiter, kSodLeft, kSodRight, 5.0 / 3.0);
-        expectSodPlateauAndConservation(mfm, 5.0 / 3.0);
-    }
+    const auto mfm =
+        runTube("mfm/sod_3d_channel.yaml", {}, "mfm_sod3d", kSodLeft, kSodRight, 5.0 / 3.0);
+    expectSodPlateauAndConservation(mfm, 5.0 / 3.0);
 }
 
 // Toro's test 3 (p_L / p_R = 1e5: a Mach ~ 200 shock): no NaN, no negative pressure, star state

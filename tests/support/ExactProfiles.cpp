@@ -1,6 +1,7 @@
 //! \brief Documentation helper: prints the exact reference solutions the validation compares
 //! against, as CSV, for docs/plots/sph_validation.py.
 //! Usage: billow_exact_profiles sod GAMMA T X0   (x, rho, u, p over [x0 - 1, x0 + 1])
+//!        billow_exact_profiles tube GAMMA T X0 RHO_L U_L P_L RHO_R U_R P_R   (any tube, same)
 //!        billow_exact_profiles sedov GAMMA T     (r, rho, v_r, p in 3D for E = rho0 = 1)
 #include "analysis/SedovSolution.hpp"
 #include "analysis/ShockTube.hpp"
@@ -12,9 +13,15 @@
 int main(int argc, char** argv) {
     using namespace billow;
     const std::string what = argc > 1 ? argv[1] : "";
-    if (what == "sod" && argc == 5) {
+    const bool sod = what == "sod" && argc == 5;
+    if (sod || (what == "tube" && argc == 11)) {
         const double gamma = std::atof(argv[2]), t = std::atof(argv[3]), x0 = std::atof(argv[4]);
-        const analysis::ShockTube tube({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, gamma, x0);
+        kernels::riemann::Primitive1d L{1.0, 0.0, 1.0}, R{0.125, 0.0, 0.1};
+        if (!sod) {
+            L = {std::atof(argv[5]), std::atof(argv[6]), std::atof(argv[7])};
+            R = {std::atof(argv[8]), std::atof(argv[9]), std::atof(argv[10])};
+        }
+        const analysis::ShockTube tube(L, R, gamma, x0);
         std::printf("x,rho,u,p\n");
         for (int k = 0; k <= 2000; ++k) {
             const double x = x0 - 1.0 + k * 1e-3;
@@ -34,6 +41,7 @@ int main(int argc, char** argv) {
         }
         return 0;
     }
-    std::fprintf(stderr, "usage: billow_exact_profiles sod GAMMA T X0 | sedov GAMMA T\n");
+    std::fprintf(stderr, "usage: billow_exact_profiles sod GAMMA T X0 | tube GAMMA T X0 RHO_L U_L "
+                         "P_L RHO_R U_R P_R | sedov GAMMA T\n");
     return 2;
 }
