@@ -1,7 +1,9 @@
 //! \brief MFM cost on the thesis' KHI lattice geometry (perf/LatticeBench.hpp), as for SPH
 //! (perf/SphStep.cpp): cubic spline at 32 neighbours and Wendland C6 at 295 (the thesis' MFM
 //! runs), HLLC and the Springel limiter. Benchmarks: the volume pass (h iteration converged),
-//! the gradient, limiter and flux passes, and a full global step; pairs per second, particle
+//! the gradient, limiter and flux passes (the flux pass timed with every pair owned, i.e. all
+//! faces evaluated once from each side, as the owned fluxes plus the reactions of a step do),
+//! and a full global step; pairs per second, particle
 //! updates per second and bytes per particle. Timings only: nothing here asserts a speed.
 #include "LatticeBench.hpp"
 #include "hydro/mfm/MfmScheme.hpp"
@@ -43,7 +45,7 @@ template <class Scheme>
 void fluxPass(benchmark::State& state) {
     auto& s = bench::latticeScene<Scheme>(static_cast<double>(state.range(0)));
     for (auto _ : state)
-        s.scheme->fluxes(*s.driver, s.all, TimeLine{});
+        s.scheme->fluxes(*s.driver, s.all, TimeLine{}, 0);
     bench::reportCounters(state, s, s.pairs());
 }
 

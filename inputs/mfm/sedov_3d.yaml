@@ -19,6 +19,6 @@ hydro:
 time:
   end: 0.05
   courant: 0.15
-  step_mode: global              # energy to round-off (block steps: 1% here, see docs)
+  step_mode: global              # global or block: both conserve energy to round-off
 output:
   directory: out/mfm_sedov_3d

@@ -37,53 +37,22 @@ struct FaceSide {
     double v[Dim]; //!< velocity
 };
 
-//! Gather pass over j with r < max(2 h_i, 2 h_j) (a symmetric list). Each pair is computed in
-//! the order of the particles' IDs (the lower ID is the left state), so i's and j's passes do
-//! the same arithmetic and the rates are exact negatives of each other: momentum and energy
-//! are conserved to round-off with global steps.
+//! The face between two particles and its fluxes (the arithmetic both the flux pass and the
+//! reaction pass do, bit for bit). Each pair is computed in the order of the particles' IDs
+//! (the lower ID is the left state), so i's and j's evaluations of the pair agree exactly.
 template <class Kernel, class Riemann, class Mem>
-struct MfmFluxPass {
+struct MfmFace {
     static constexpr int Dim = Kernel::dim; //!< dimension
     using Scalars = Kokkos::View<double*, Mem>;
     using Vectors = Kokkos::View<double* [Dim], Mem>;
     using Tensors = Kokkos::View<double* [Dim][Dim], Mem>;
-    using Ints = Kokkos::View<int*, Mem>;
     using Ids = Kokkos::View<std::int64_t*, Mem>;
 
     MfmParams params;            //!< options
-    double tick;                 //!< seconds per integer time unit
-    Scalars m, h, rho, P, c;     //!< locals and ghosts
+    Scalars m, h, rho, P;        //!< locals and ghosts
     Vectors v, grad_rho, grad_P; //!< locals and ghosts
     Tensors B, grad_v;           //!< locals and ghosts
     Ids id;                      //!< particle IDs, locals and ghosts
-    Ints step_begin, step_end;   //!< current steps, locals and ghosts
-    Vectors acceleration;        //!< output dv/dt (locals)
-    Scalars rate;                //!< output de/dt of the specific total energy (locals)
-    Scalars signal;              //!< output max_j v_sig,ij (locals)
-    Scalars dt_limit;            //!< output time-step limit (locals)
-
-    //! Per-particle sums, held in registers.
-    struct Accumulator {
-        double dp[Dim]; //!< d(m v)/dt
-        double dE;      //!< d(m e)/dt
-        double v_sig;   //!< largest pair signal velocity
-        int min_step;   //!< shortest current step among the neighbours
-        double vi[Dim]; //!< v_i
-        double h_i, c_i;
-    };
-
-    //! Loads i's state.
-    KOKKOS_INLINE_FUNCTION void begin(int i, Accumulator& a) const {
-        for (int d = 0; d < Dim; ++d) {
-            a.dp[d] = 0.0;
-            a.vi[d] = v(i, d);
-        }
-        a.dE = 0.0;
-        a.h_i = h(i);
-        a.c_i = c(i);
-        a.v_sig = 2.0 * a.c_i;
-        a.min_step = step_end(i) - step_begin(i);
-    }
 
     //! B of particle k.
     KOKKOS_INLINE_FUNCTION SmallMatrix<Dim> matrixOf(int k) const {
@@ -172,16 +141,14 @@ struct MfmFluxPass {
         return true;
     }
 
-    //! Adds the pair (i, j).
-    KOKKOS_INLINE_FUNCTION void interact(int i, int j, const PairGeometry<Dim>& pair,
-                                         Accumulator& a) const {
-        if (!(pair.r > 0.0))
-            return;
-        const double h_j = h(j);
-        const double W_i = Kernel::W(pair.r, a.h_i);
-        const double W_j = Kernel::W(pair.r, h_j);
+    //! The momentum and energy rates of pair (i, j) on i (eq. 1.86: -F_ij . A_ij); false when
+    //! neither kernel reaches the other or the face has no area.
+    KOKKOS_INLINE_FUNCTION bool onFirst(int i, int j, const PairGeometry<Dim>& pair,
+                                        double (&dp)[Dim], double& dE) const {
+        const double W_i = Kernel::W(pair.r, h(i));
+        const double W_j = Kernel::W(pair.r, h(j));
         if (W_i == 0.0 && W_j == 0.0) // outside both supports: list padding
-            return;
+            return false;
         // Canonical order: the lower ID is a; pair.dx = x_i - x_j.
         const bool i_is_a = id(i) < id(j);
         double dx_ab[Dim];
@@ -190,17 +157,90 @@ struct MfmFluxPass {
         double F_p[Dim], F_E = 0.0;
         const bool has_face = i_is_a ? faceFlux(i, j, dx_ab, W_i, W_j, F_p, F_E)
                                      : faceFlux(j, i, dx_ab, W_j, W_i, F_p, F_E);
-        if (has_face) {
-            // d(V U)_i/dt = -F_ij . A_ij (eq. 1.86): outflow for a, inflow for b.
-            const double sign = i_is_a ? -1.0 : 1.0;
+        if (!has_face)
+            return false;
+        // Outflow for a, inflow for b.
+        const double sign = i_is_a ? -1.0 : 1.0;
+        for (int d = 0; d < Dim; ++d)
+            dp[d] = sign * F_p[d];
+        dE = sign * F_E;
+        return true;
+    }
+};
+
+//! Whether particle i, evaluated now with a step of `step_i` ticks, owns the pair (i, j): its
+//! half steps set how long the pair's flux acts on both (j was not evaluated now, or had a
+//! longer step, or the same step and a higher ID). Exactly one of the two owns each pair at
+//! each evaluation, so block steps conserve momentum and energy (the shorter step integrates
+//! the pair, as in GIZMO).
+BILLOW_FUNCTION bool ownsPair(int step_i, bool j_evaluated, int step_j, std::int64_t id_i,
+                              std::int64_t id_j) {
+    return !j_evaluated || step_i < step_j || (step_i == step_j && id_i < id_j);
+}
+
+//! Gather pass over j with r < max(2 h_i, 2 h_j) (a symmetric list) for the particles
+//! evaluated now (`rows`, whose steps end at ti_now): the rates of all of i's faces, the
+//! signal velocity and the step limit. Where i's kicks integrate a pair over other half steps
+//! than the pair's owner's (ownsPair), MfmReactionPass gives i the difference.
+template <class Kernel, class Riemann, class Mem>
+struct MfmFluxPass {
+    static constexpr int Dim = Kernel::dim; //!< dimension
+    using Scalars = Kokkos::View<double*, Mem>;
+    using Vectors = Kokkos::View<double* [Dim], Mem>;
+    using Ints = Kokkos::View<int*, Mem>;
+
+    MfmFace<Kernel, Riemann, Mem> face; //!< the pair arithmetic
+    double tick;                        //!< seconds per integer time unit
+    int ti_now;                         //!< current integer time
+    int evaluation;                     //!< index of this evaluation
+    Scalars c;                          //!< sound speeds, locals and ghosts
+    Ints step_begin, step_end;          //!< current steps, locals and ghosts
+    Vectors acceleration;               //!< output dv/dt (locals)
+    Scalars rate;                       //!< output de/dt of the specific total energy (locals)
+    Scalars signal;                     //!< output max_j v_sig,ij (locals)
+    Scalars dt_limit;                   //!< output time-step limit (locals)
+    Ints evaluated_at, evaluated_step;  //!< output: `evaluation` and the step, for the reactions
+
+    //! Per-particle sums, held in registers.
+    struct Accumulator {
+        double dp[Dim]; //!< d(m v)/dt
+        double dE;      //!< d(m e)/dt
+        double v_sig;   //!< largest pair signal velocity
+        int step;       //!< i's current step
+        int min_step;   //!< shortest current step among the neighbours
+        double vi[Dim]; //!< v_i
+        double h_i, c_i;
+    };
+
+    //! Loads i's state.
+    KOKKOS_INLINE_FUNCTION void begin(int i, Accumulator& a) const {
+        for (int d = 0; d < Dim; ++d) {
+            a.dp[d] = 0.0;
+            a.vi[d] = face.v(i, d);
+        }
+        a.dE = 0.0;
+        a.h_i = face.h(i);
+        a.c_i = c(i);
+        a.v_sig = 2.0 * a.c_i;
+        a.step = step_end(i) - step_begin(i);
+        a.min_step = a.step;
+    }
+
+    //! Adds the pair (i, j).
+    KOKKOS_INLINE_FUNCTION void interact(int i, int j, const PairGeometry<Dim>& pair,
+                                         Accumulator& a) const {
+        if (!(pair.r > 0.0))
+            return;
+        double dp[Dim], dE = 0.0;
+        if (face.onFirst(i, j, pair, dp, dE)) {
             for (int d = 0; d < Dim; ++d)
-                a.dp[d] += sign * F_p[d];
-            a.dE += sign * F_E;
+                a.dp[d] += dp[d];
+            a.dE += dE;
         }
         // Signal velocity c_i + c_j - min(0, v_ij . r_hat) (GIZMO's, beta = 1 of eq. 2.13).
         double w = 0.0;
         for (int d = 0; d < Dim; ++d)
-            w += (a.vi[d] - v(j, d)) * pair.dx[d];
+            w += (a.vi[d] - face.v(j, d)) * pair.dx[d];
         w /= pair.r;
         const double v_sig = a.c_i + c(j) - (w < 0.0 ? w : 0.0);
         a.v_sig = v_sig > a.v_sig ? v_sig : a.v_sig;
@@ -210,7 +250,7 @@ struct MfmFluxPass {
 
     //! Stores the derivatives and the time-step limit.
     KOKKOS_INLINE_FUNCTION void finish(int i, const Accumulator& a) const {
-        const double m_i = m(i);
+        const double m_i = face.m(i);
         double a2 = 0.0;
         for (int d = 0; d < Dim; ++d) {
             const double acc = a.dp[d] / m_i;
@@ -221,11 +261,13 @@ struct MfmFluxPass {
         signal(i) = a.v_sig;
         // Courant condition on the particle's own size L_i = V_i^(1/d) (GIZMO's dt = 2 C L /
         // v_sig).
-        const double L_i = dimensionRoot<Dim>(m_i / rho(i));
-        const double dt_courant = a.v_sig > 0.0 ? 2.0 * params.courant * L_i / a.v_sig : 1e300;
-        const double dt = stepLimit(dt_courant, a2, params.acceleration_eta, 2.0 * a.h_i,
-                                    a.min_step, params.neighbour_step_ratio, tick);
+        const double L_i = dimensionRoot<Dim>(m_i / face.rho(i));
+        const double dt_courant = a.v_sig > 0.0 ? 2.0 * face.params.courant * L_i / a.v_sig : 1e300;
+        const double dt = stepLimit(dt_courant, a2, face.params.acceleration_eta, 2.0 * a.h_i,
+                                    a.min_step, face.params.neighbour_step_ratio, tick);
         dt_limit(i) = dt;
+        evaluated_at(i) = evaluation;
+        evaluated_step(i) = a.step;
     }
 };
 

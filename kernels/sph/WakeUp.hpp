@@ -24,6 +24,7 @@ struct WakeUpPass {
     double step_ratio;                   //!< largest allowed step ratio between neighbours
     double beta;                         //!< signal-velocity factor (eq. 2.13)
     double tick;                         //!< seconds per integer time unit
+    bool correct_kicks;                  //!< redo the woken particle's opening half kick
     int ti_now;                          //!< current integer time
     Vectors v;                           //!< velocities (locals and ghosts)
     Scalars c;                           //!< sound speeds (locals and ghosts)
@@ -78,10 +79,13 @@ struct WakeUpPass {
         if (new_end == old_end)
             return;
         // The opening half kick assumed the old step: replace a dt_old / 2 by a dt_new / 2.
-        const double correction = 0.5 * (new_end - old_end) * tick;
-        for (int d = 0; d < Dim; ++d)
-            kick_velocity(j, d) += acceleration(j, d) * correction;
-        kick_thermal(j) += rate(j) * correction;
+        // (Not where that kick's partners already received their reactions for dt_old: MFM.)
+        if (correct_kicks) {
+            const double correction = 0.5 * (new_end - old_end) * tick;
+            for (int d = 0; d < Dim; ++d)
+                kick_velocity(j, d) += acceleration(j, d) * correction;
+            kick_thermal(j) += rate(j) * correction;
+        }
         step_end(j) = new_end;
         Kokkos::atomic_increment(&woken());
     }

@@ -45,7 +45,13 @@ enum class FieldKind {
     X(ConditionNumber, Scalar, "ConditionNumber")                                                  \
     X(DensityGradient, Vector, "DensityGradient")                                                  \
     X(PressureGradient, Vector, "PressureGradient")                                                \
-    X(VelocityGradient, Tensor, "VelocityGradient")
+    X(VelocityGradient, Tensor, "VelocityGradient")                                                \
+    X(EvaluatedAt, Integer, "EvaluatedAt")                                                         \
+    X(EvaluatedStep, Integer, "EvaluatedStep")                                                     \
+    X(ClosingImpulse, Vector, "ClosingReactionMomentum")                                           \
+    X(ClosingEnergy, Scalar, "ClosingReactionEnergy")                                              \
+    X(OpeningImpulse, Vector, "OpeningReactionMomentum")                                           \
+    X(OpeningEnergy, Scalar, "OpeningReactionEnergy")
 
 //! Optional fields; positions, velocities, masses, h and IDs are always present.
 enum class Field : int {

@@ -12,9 +12,10 @@ namespace billow {
 
 //! Wakes the inactive particles `rows` next to active ones with much faster signals or much
 //! shorter steps (eq. 2.21; `beta` is the scheme's signal-velocity factor); returns how many.
+//! With `correct_kicks` a woken particle's opening half kick is redone for its shorter step.
 template <int Dim>
 int wakeUpInactive(HydroDriver<Dim>& driver, const IndexView<>& rows, const TimeLine& line,
-                   int ti_now, double factor, double step_ratio, double beta,
+                   int ti_now, double factor, double step_ratio, double beta, bool correct_kicks,
                    const std::string& label) {
     auto& p = driver.particles();
     Kokkos::View<int, MemSpace> woken("billow::WakeUp::woken");
@@ -22,6 +23,7 @@ int wakeUpInactive(HydroDriver<Dim>& driver, const IndexView<>& rows, const Time
     pass.factor = factor;
     pass.step_ratio = step_ratio;
     pass.beta = beta;
+    pass.correct_kicks = correct_kicks;
     pass.tick = line.tick();
     pass.ti_now = ti_now;
     pass.v = p.v;

@@ -13,8 +13,18 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace billow {
+
+namespace Impl {
+//! Scheme::exchanges_reactions if the scheme declares it, else false.
+template <class Scheme, class = void>
+struct ExchangesReactions : std::false_type {};
+template <class Scheme>
+struct ExchangesReactions<Scheme, std::void_t<decltype(Scheme::exchanges_reactions)>>
+    : std::bool_constant<Scheme::exchanges_reactions> {};
+} // namespace Impl
 
 //! Counters of the last step, for the progress line and the closing report.
 struct StepReport {
@@ -39,22 +49,33 @@ public:
         _ti_now = 0;
         _max_ticks = maxTicks();
         auto& p = _driver.particles();
-        if (!_started) {
+        const bool first = !_started;
+        if (first) {
             _driver.rebuildNeighbors();
             _scheme.initialise(_driver);
             _started = true;
-            const auto all = everyone();
-            _scheme.force(_driver, all, _line);
-            check(all);
-            Kokkos::deep_copy(p.integer(Field::StepBegin), 0);
-            Kokkos::deep_copy(p.integer(Field::StepEnd), 0);
-            openSteps(all);
-            return;
         }
-        // Every particle ended its step at the previous segment's end: reopen them all here.
+        // Every particle starts a step here (all ended theirs at the previous segment's end).
         Kokkos::deep_copy(p.integer(Field::StepBegin), 0);
         Kokkos::deep_copy(p.integer(Field::StepEnd), 0);
-        openSteps(everyone());
+        const auto all = everyone();
+        if constexpr (exchangesReactions()) {
+            // The opening reactions need the fluxes of the state they are applied to: evaluate
+            // again after the previous segment's closing kicks.
+            _scheme.force(_driver, all, _line, _ti_now);
+            check(all);
+            chooseSteps(all);
+            _scheme.reactions(_driver, _line, _ti_now, false, true);
+            openKicks(all);
+            _scheme.applyOpeningReactions(_driver, _ti_now);
+            return;
+        }
+        if (first) {
+            _scheme.force(_driver, all, _line, _ti_now);
+            check(all);
+        }
+        chooseSteps(all);
+        openKicks(all);
     }
 
     //! Advances to the next time at which some particle's step ends; returns whether the
@@ -82,13 +103,25 @@ public:
         _report.active = static_cast<Index>(active.extent(0));
         _scheme.density(_driver, active, _line, _ti_now);
         _scheme.thermodynamics(_driver, active);
-        _scheme.force(_driver, active, _line);
+        _scheme.force(_driver, active, _line, _ti_now);
+        const bool end = _ti_now == TimeLine::kTicks;
+        if (!end)
+            chooseSteps(active);
+        if constexpr (exchangesReactions()) {
+            // The partners' side of this evaluation's pairs, for the owners' closing half and
+            // (unless the segment ends) their new opening half, computed on the fluxes' state.
+            // The closing impulses go into the kicked v and e now, so the closing kicks carry
+            // them; the opening ones follow the opening kicks.
+            _scheme.reactions(_driver, _line, _ti_now, true, !end);
+        }
         closeKicks(active);
-        _scheme.thermodynamics(_driver, active);
+        _scheme.thermodynamics(_driver, exchangesReactions() ? everyone() : active);
         check(active);
-        if (_ti_now == TimeLine::kTicks)
+        if (end)
             return true;
-        openSteps(active);
+        openKicks(active);
+        if constexpr (exchangesReactions())
+            _scheme.applyOpeningReactions(_driver, _ti_now);
         _report.woken = 0;
         if (_time.wake_up && _time.step_mode == "block") {
             // Fetched here: the density pass may have regrown the ghost storage.
@@ -171,11 +204,11 @@ public:
             });
     }
 
-    //! Start of step for `rows`: new power-of-two steps, v_kick = v + a dt / 2.
-    void openSteps(const IndexView<>& rows) {
+    //! New power-of-two steps for `rows` from their step limits (all the shortest one with
+    //! global steps): step_end = ti_now + L; the kicks follow in openKicks.
+    void chooseSteps(const IndexView<>& rows) {
         auto& p = _driver.particles();
         const auto dt_limit = p.scalar(Field::TimeStepLimit);
-        const auto step_begin = p.integer(Field::StepBegin);
         const auto step_end = p.integer(Field::StepEnd);
         const double tick = _line.tick();
         const int ti_now = _ti_now, max_ticks = _max_ticks;
@@ -186,13 +219,26 @@ public:
             KOKKOS_LAMBDA(const Index k, int& m) {
                 const Index i = rows(k);
                 const int L = stepTicks(dt_limit(i), tick, ti_now, max_ticks);
-                step_end(i) = L; // the length for now
+                step_end(i) = ti_now + L;
                 m = L < m ? L : m;
             },
             Kokkos::Min<int>(shortest));
         if (shortest == 0)
             collapse(rows);
-        const bool global = _time.step_mode == "global";
+        if (_time.step_mode == "global")
+            forEachIndex(
+                "billow::KickDriftKick::globalStep", rows,
+                KOKKOS_LAMBDA(const Index i) { step_end(i) = ti_now + shortest; });
+        ExecSpace().fence();
+    }
+
+    //! Start of step for `rows` (steps chosen by chooseSteps): v_kick = v + a dt / 2.
+    void openKicks(const IndexView<>& rows) {
+        auto& p = _driver.particles();
+        const auto step_begin = p.integer(Field::StepBegin);
+        const auto step_end = p.integer(Field::StepEnd);
+        const double tick = _line.tick();
+        const int ti_now = _ti_now;
         const auto v = p.v;
         const auto v_kick = p.vector(Field::KickVelocity);
         const auto a = p.vector(Field::Acceleration);
@@ -203,10 +249,8 @@ public:
         const auto div_previous = p.scalar(Field::PreviousDivergence);
         forEachIndex(
             "billow::KickDriftKick::openingKick", rows, KOKKOS_LAMBDA(const Index i) {
-                const int L = global ? shortest : step_end(i);
                 step_begin(i) = ti_now;
-                step_end(i) = ti_now + L;
-                const double half = 0.5 * L * tick;
+                const double half = 0.5 * (step_end(i) - ti_now) * tick;
                 for (int d = 0; d < Dim; ++d)
                     v_kick(i, d) = v(i, d) + a(i, d) * half;
                 q_kick(i) = q(i) + q_dot(i) * half;
@@ -214,6 +258,9 @@ public:
             });
         ExecSpace().fence();
     }
+
+    //! Whether the scheme answers each flux evaluation with reactions (MFM).
+    static constexpr bool exchangesReactions() { return Impl::ExchangesReactions<Scheme>::value; }
 
     //! Throws BadStateError naming the first bad particle of `rows`.
     void check(const IndexView<>& rows) const {

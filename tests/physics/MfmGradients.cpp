@@ -88,8 +88,17 @@ void checkLinearFields(int cells, double n_ngb, const std::string& limiter) {
         Kokkos::deep_copy(p.scalar(Field::SoundSpeed), c);
         Kokkos::deep_copy(p.v, v);
     }
+    // Every particle evaluated now with a step of 4 ticks of a unit segment: the flux pass
+    // integrates the pairs each owns, the reaction pass gives the partners their side.
     const auto all = allIndices("test::all", n);
-    scheme.force(driver, all, TimeLine{});
+    TimeLine line;
+    line.length = 1.0;
+    Kokkos::deep_copy(p.integer(Field::StepBegin), 0);
+    Kokkos::deep_copy(p.integer(Field::StepEnd), 0);
+    scheme.force(driver, all, line, 0);
+    Kokkos::deep_copy(p.integer(Field::StepEnd), 4);
+    scheme.reactions(driver, line, 0, false, true);
+    const double w = 0.5 * 4 * line.tick(); // the owners' opening half step
 
     const auto host = [](const auto& view) {
         return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), view);
@@ -100,15 +109,17 @@ void checkLinearFields(int cells, double n_ngb, const std::string& limiter) {
     const auto a = host(p.vector(Field::Acceleration));
     const auto e_dot = host(p.scalar(Field::ThermalRate));
     const auto m = host(p.m);
+    const auto impulse = host(p.vector(Field::OpeningImpulse));
+    const auto impulse_E = host(p.scalar(Field::OpeningEnergy));
     int checked = 0;
     double momentum[3] = {0.0, 0.0, 0.0}, momentum_scale = 0.0, energy = 0.0, energy_scale = 0.0;
     for (Index i = 0; i < n; ++i) {
         for (int d = 0; d < Dim; ++d) {
-            momentum[d] += m(i) * a(i, d);
-            momentum_scale += std::abs(m(i) * a(i, d));
+            momentum[d] += m(i) * a(i, d) * w + impulse(i, d);
+            momentum_scale += std::abs(m(i) * a(i, d) * w);
         }
-        energy += m(i) * e_dot(i);
-        energy_scale += std::abs(m(i) * e_dot(i));
+        energy += m(i) * e_dot(i) * w + impulse_E(i);
+        energy_scale += std::abs(m(i) * e_dot(i) * w);
         if (!(condition(i) <= config.mfm.condition_danger))
             continue;
         ++checked;

@@ -74,6 +74,14 @@ TEST(MfmShockTube, OneDimensionalSodBeatsSph) {
         }
 }
 
+// Block steps with the wake-up limiter conserve too: each pair acts over its owner's half steps
+// and the partner receives the same impulse (kernels/mfm/Reaction.hpp).
+TEST(MfmShockTube, BlockStepsConserveToRoundOff) {
+    const auto t = runTube("mfm/sod_1d.yaml", {"time.step_mode=block"}, "mfm_sod1d_block", kSodLeft,
+                           kSodRight, 1.4);
+    expectSodPlateauAndConservation(t, 1.4);
+}
+
 // SWIFT's 3D tube with the thesis' MFM kernel (cubic spline, 32 neighbours) at 200 particles per
 // unit length in a narrow periodic channel (the lattice tube is planar). At 40-56 per unit length
 // the plateau holds three or four ringing planes and misses 1% by a few per cent for any scheme.

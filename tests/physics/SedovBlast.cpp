@@ -75,9 +75,9 @@ TEST(SedovBlast, EnergyWithGlobalSteps) {
     EXPECT_LT(relativeMomentumError(run.final), 1e-12);
 }
 
-// MFM with the thesis' kernel (cubic spline, 32 neighbours) and global steps: the shock radius
-// within 3% of the similarity solution's, energy conserved to round-off by the pairwise fluxes
-// (the u = e - v^2/2 floor never acts: the cold gas has v = 0 until the shock arrives).
+// MFM with the thesis' kernel (cubic spline, 32 neighbours), global and block steps: the shock
+// radius within 3% of the similarity solution's, energy conserved to round-off by the pairwise
+// fluxes (the u = e - v^2/2 floor never acts: the cold gas has v = 0 until the shock arrives).
 TEST(SedovBlast, MfmShockRadiusAndEnergyConservation) {
     const analysis::SedovSolution exact(3, 5.0 / 3.0, 1.0, 1.0);
     const auto run = runScene("mfm/sedov_3d.yaml", {}, "sedov_mfm_global");
@@ -88,11 +88,16 @@ TEST(SedovBlast, MfmShockRadiusAndEnergyConservation) {
     EXPECT_NEAR(R, R_exact, 0.03 * R_exact);
     EXPECT_LT(relativeEnergyError(run), 1e-12);
     EXPECT_LT(relativeMomentumError(run.final), 1e-12);
-    // Block steps exchange each pair's flux at each side's own steps, so they do not conserve
-    // energy (1.2% here, docs/schemes/mfm.md): reported, not asserted.
+    // Block steps with the wake-up limiter: each pair acts over its owner's half steps and the
+    // partner gets the same impulse (kernels/mfm/Reaction.hpp), so energy is still conserved
+    // to round-off.
     const auto block = runScene("mfm/sedov_3d.yaml", {"time.step_mode=block"}, "sedov_mfm_block");
-    std::printf("MFM block steps: shock radius %.4f, energy error %.3e, %.1f s\n",
-                shockRadius(block.final, exact), relativeEnergyError(block), block.seconds);
+    const double R_block = shockRadius(block.final, exact);
+    std::printf("MFM block steps: shock radius %.4f, energy error %.3e, %.1f s\n", R_block,
+                relativeEnergyError(block), block.seconds);
+    EXPECT_NEAR(R_block, R_exact, 0.03 * R_exact);
+    EXPECT_LT(relativeEnergyError(block), 1e-12);
+    EXPECT_LT(relativeMomentumError(block.final), 1e-12);
 }
 
 } // namespace

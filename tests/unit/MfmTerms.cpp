@@ -4,6 +4,7 @@
 //! gradient matrix and its ill-conditioned fallback (eq. 1.80-1.81), and the face area's
 //! antisymmetry (eq. 1.86).
 #include "mfm/EffectiveFace.hpp"
+#include "mfm/Flux.hpp"
 #include "mfm/Gradients.hpp"
 #include "mfm/Reconstruct.hpp"
 #include "mfm/SlopeLimiters.hpp"
@@ -204,6 +205,27 @@ TEST(MfmTerms, FaceAreaIsAntisymmetric) {
     faceArea(B_j, 0.4, 2.0, B_i, 0.7, 3.0, dx_back, A_ji);
     for (int d = 0; d < 3; ++d)
         EXPECT_EQ(A_ij[d], -A_ji[d]); // bitwise: the flux pass relies on it
+}
+
+// Exactly one particle of each pair owns it at an evaluation (the reaction pass relies on it):
+// the only one evaluated, else the shorter step, else the lower ID.
+TEST(MfmTerms, EachPairHasExactlyOneOwner) {
+    for (const bool i_eval : {false, true})
+        for (const bool j_eval : {false, true}) {
+            if (!i_eval && !j_eval)
+                continue; // nobody computes the pair then
+            for (const int step_i : {1, 2, 4})
+                for (const int step_j : {1, 2, 4})
+                    for (const std::int64_t id_i : {3, 7}) {
+                        const std::int64_t id_j = 10 - id_i;
+                        const bool i_owns = i_eval && ownsPair(step_i, j_eval, step_j, id_i, id_j);
+                        const bool j_owns = j_eval && ownsPair(step_j, i_eval, step_i, id_j, id_i);
+                        EXPECT_NE(i_owns, j_owns) << i_eval << j_eval << step_i << step_j;
+                        if (i_eval && j_eval && step_i != step_j) {
+                            EXPECT_EQ(i_owns, step_i < step_j);
+                        }
+                    }
+        }
 }
 
 } // namespace

@@ -13,6 +13,7 @@
 #include "io/Params.hpp"
 #include "mfm/Flux.hpp"
 #include "mfm/Gradients.hpp"
+#include "mfm/Reaction.hpp"
 #include "mfm/SlopeLimiters.hpp"
 #include "riemann/Solvers.hpp"
 
@@ -34,6 +35,9 @@ public:
         std::is_same_v<Riemann, kernels::riemann::HllcSolver> ? "mfm" : "mfm+exact";
     //! A face exists wherever either particle's kernel reaches the other.
     static constexpr NeighborCriterion criterion = NeighborCriterion::Symmetric;
+    //! Each pair's flux is integrated by one owner and answered by reactions() (conservative
+    //! block steps); the integrator calls reactions() around its kicks.
+    static constexpr bool exchanges_reactions = true;
 
     //! Reads the options from the resolved deck.
     explicit MfmScheme(const io::RunConfig& c) : _max_iterations(c.hydro.h_max_iterations) {
@@ -64,7 +68,9 @@ public:
                Field::TimeStepLimit | Field::StepBegin | Field::StepEnd |
                Field::VelocityDivergence | Field::PreviousDivergence | Field::GradientMatrix |
                Field::ConditionNumber | Field::DensityGradient | Field::PressureGradient |
-               Field::VelocityGradient;
+               Field::VelocityGradient | Field::EvaluatedAt | Field::EvaluatedStep |
+               Field::ClosingImpulse | Field::ClosingEnergy | Field::OpeningImpulse |
+               Field::OpeningEnergy;
     }
 
     //! e = u + v^2 / 2 from the initial u, then the first volumes and primitives.
@@ -131,10 +137,11 @@ public:
 
     //! Gradient, limiter and flux passes over `rows`: accelerations, de/dt, signal velocities
     //! and step limits.
-    void force(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line) const {
+    void force(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line,
+               int ti_now) {
         gradients(driver, rows);
         limitGradients(driver, rows);
-        fluxes(driver, rows, line);
+        fluxes(driver, rows, line, ti_now);
     }
 
     //! Least-squares gradients of rho, P and v over `rows` (eq. 1.78-1.79), and div v.
@@ -174,43 +181,122 @@ public:
                     pass, rows);
     }
 
-    //! Riemann fluxes through every face of `rows` (eq. 1.86), and their step limits.
-    void fluxes(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line) const {
+    //! Riemann fluxes through the faces `rows` own (eq. 1.86), and their step limits; `rows`
+    //! are the particles whose steps end at ti_now.
+    void fluxes(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line,
+                int ti_now) {
         auto& p = driver.particles();
+        ++_evaluation;
         kernels::MfmFluxPass<Kernel, Riemann, MemSpace> pass;
-        pass.params = _params;
+        pass.face = face(p);
         pass.tick = line.tick();
-        pass.m = p.m;
-        pass.h = p.h;
-        pass.rho = p.scalar(Field::Density);
-        pass.P = p.scalar(Field::Pressure);
+        pass.ti_now = ti_now;
+        pass.evaluation = _evaluation;
         pass.c = p.scalar(Field::SoundSpeed);
-        pass.v = p.v;
-        pass.grad_rho = p.vector(Field::DensityGradient);
-        pass.grad_P = p.vector(Field::PressureGradient);
-        pass.B = p.tensor(Field::GradientMatrix);
-        pass.grad_v = p.tensor(Field::VelocityGradient);
-        pass.id = p.id;
         pass.step_begin = p.integer(Field::StepBegin);
         pass.step_end = p.integer(Field::StepEnd);
         pass.acceleration = p.vector(Field::Acceleration);
         pass.rate = p.scalar(Field::ThermalRate);
         pass.signal = p.scalar(Field::SignalVelocity);
         pass.dt_limit = p.scalar(Field::TimeStepLimit);
-        const FieldMask ghosts = FieldBit::Mass | FieldBit::Id | FieldBit::SmoothingLength |
-                                 FieldBit::Velocity | Field::Density | Field::Pressure |
-                                 Field::SoundSpeed | Field::DensityGradient |
-                                 Field::PressureGradient | Field::GradientMatrix |
-                                 Field::VelocityGradient | Field::StepBegin | Field::StepEnd;
-        driver.pass("billow::Mfm::flux", ghosts, pass, rows);
+        pass.evaluated_at = p.integer(Field::EvaluatedAt);
+        pass.evaluated_step = p.integer(Field::EvaluatedStep);
+        driver.pass("billow::Mfm::flux",
+                    kFaceGhosts | Field::SoundSpeed | Field::StepBegin | Field::StepEnd, pass,
+                    rows);
+    }
+
+    //! The partners' side of the last flux evaluation (kernels/mfm/Reaction.hpp): impulses for
+    //! the owners' closing and/or opening half steps. Call on the state the fluxes saw, after
+    //! the owners' new steps are chosen. The closing impulses are added to v, e and their
+    //! kicked values now, before the closing kicks; the opening ones by applyOpeningReactions
+    //! after the opening kicks.
+    void reactions(HydroDriver<dim>& driver, const TimeLine& line, int ti_now, bool closing,
+                   bool opening) const {
+        auto& p = driver.particles();
+        kernels::MfmReactionPass<Kernel, Riemann, MemSpace> pass;
+        pass.face = face(p);
+        pass.tick = line.tick();
+        pass.ti_now = ti_now;
+        pass.evaluation = _evaluation;
+        pass.closing = closing;
+        pass.opening = opening;
+        pass.evaluated_at = p.integer(Field::EvaluatedAt);
+        pass.evaluated_step = p.integer(Field::EvaluatedStep);
+        pass.step_end = p.integer(Field::StepEnd);
+        pass.closing_p = p.vector(Field::ClosingImpulse);
+        pass.closing_E = p.scalar(Field::ClosingEnergy);
+        pass.opening_p = p.vector(Field::OpeningImpulse);
+        pass.opening_E = p.scalar(Field::OpeningEnergy);
+        const IndexView<> all = allIndices("billow::Mfm::all", p.nLocal());
+        driver.pass("billow::Mfm::reactions",
+                    kFaceGhosts | Field::EvaluatedAt | Field::EvaluatedStep | Field::StepEnd, pass,
+                    all);
+        if (closing)
+            addImpulses(driver, Field::ClosingImpulse, Field::ClosingEnergy, -1);
+    }
+
+    //! Adds the opening reactions to the kicked v and e of everyone, and to the v and e of the
+    //! particles mid-step (the active ones' v and e are the synchronised state at ti_now).
+    void applyOpeningReactions(HydroDriver<dim>& driver, int ti_now) const {
+        addImpulses(driver, Field::OpeningImpulse, Field::OpeningEnergy, ti_now);
+    }
+
+    //! v_kick += dp / m and e_kick += dE / m for every local; also v and e, except for
+    //! particles whose step begins at `skip_begin` (-1: none skipped).
+    void addImpulses(HydroDriver<dim>& driver, Field momentum, Field energy, int skip_begin) const {
+        auto& p = driver.particles();
+        const IndexView<> all = allIndices("billow::Mfm::all", p.nLocal());
+        const auto m = p.m;
+        const auto v = p.v;
+        const auto v_kick = p.vector(Field::KickVelocity);
+        const auto e = p.scalar(Field::TotalEnergy);
+        const auto e_kick = p.scalar(Field::KickThermal);
+        const auto step_begin = p.integer(Field::StepBegin);
+        const auto dp = p.vector(momentum);
+        const auto dE = p.scalar(energy);
+        forEachIndex(
+            "billow::Mfm::addImpulses", all, KOKKOS_LAMBDA(const Index q) {
+                const bool mid_step = step_begin(q) != skip_begin;
+                for (int d = 0; d < dim; ++d) {
+                    const double dv = dp(q, d) / m(q);
+                    v_kick(q, d) += dv;
+                    if (mid_step)
+                        v(q, d) += dv;
+                }
+                e_kick(q) += dE(q) / m(q);
+                if (mid_step)
+                    e(q) += dE(q) / m(q);
+            });
+        ExecSpace().fence();
+    }
+
+    //! The pair arithmetic's views of the current particle storage.
+    kernels::MfmFace<Kernel, Riemann, MemSpace> face(const ParticleSet<dim>& p) const {
+        kernels::MfmFace<Kernel, Riemann, MemSpace> f;
+        f.params = _params;
+        f.m = p.m;
+        f.h = p.h;
+        f.rho = p.scalar(Field::Density);
+        f.P = p.scalar(Field::Pressure);
+        f.v = p.v;
+        f.grad_rho = p.vector(Field::DensityGradient);
+        f.grad_P = p.vector(Field::PressureGradient);
+        f.B = p.tensor(Field::GradientMatrix);
+        f.grad_v = p.tensor(Field::VelocityGradient);
+        f.id = p.id;
+        return f;
     }
 
     //! Wakes inactive particles (`rows`) next to active ones with much faster signals or much
     //! shorter steps (eq. 2.21, with the MFM signal velocity, beta = 1); returns how many.
     int wakeUp(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line, int ti_now,
                double factor) const {
+        // The woken particle keeps its opening kick: its partners received their reactions for
+        // that kick already, so redoing it would break conservation. The kick is small: the
+        // particle was asleep in quiet gas.
         return wakeUpInactive(driver, rows, line, ti_now, factor, _params.neighbour_step_ratio, 1.0,
-                              "billow::Mfm::wakeUp");
+                              false, "billow::Mfm::wakeUp");
     }
 
     //! Predicts rho and h of every local over dt from div v, as SPH does, then u, P and c from
@@ -227,8 +313,15 @@ public:
     }
 
 private:
+    // Fields every face computation reads from ghosts.
+    static constexpr FieldMask kFaceGhosts =
+        FieldBit::Mass | FieldBit::Id | FieldBit::SmoothingLength | FieldBit::Velocity |
+        Field::Density | Field::Pressure | Field::DensityGradient | Field::PressureGradient |
+        Field::GradientMatrix | Field::VelocityGradient;
+
     kernels::MfmParams _params;
     int _max_iterations;
+    int _evaluation = 0; // flux evaluations so far: tags which particles the last one covered
 };
 
 } // namespace billow

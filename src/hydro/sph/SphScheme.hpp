@@ -159,7 +159,8 @@ public:
     }
 
     //! Force pass over `rows`: accelerations, thermal rates, signal velocities and step limits.
-    void force(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line) const {
+    void force(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line,
+               int /*ti_now*/ = 0) const {
         auto& p = driver.particles();
         kernels::SphForcePass<Kernel, Conduction, MemSpace> pass;
         pass.params = _params;
@@ -197,7 +198,7 @@ public:
     int wakeUp(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line, int ti_now,
                double factor) const {
         return wakeUpInactive(driver, rows, line, ti_now, factor, _params.neighbour_step_ratio,
-                              _params.beta, "billow::Sph::wakeUp");
+                              _params.beta, true, "billow::Sph::wakeUp");
     }
 
     //! Predicts rho and h of every local over dt from div v (rho ~ exp(-div v dt), h ~ rho^(-1/d)
