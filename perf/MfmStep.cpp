@@ -45,7 +45,7 @@ template <class Scheme>
 void fluxPass(benchmark::State& state) {
     auto& s = bench::latticeScene<Scheme>(static_cast<double>(state.range(0)));
     for (auto _ : state)
-        s.scheme->fluxes(*s.driver, s.all, TimeLine{}, 0);
+        s.scheme->fluxes(*s.driver, s.all, TimeLine{});
     bench::reportCounters(state, s, s.pairs());
 }
 

@@ -2,35 +2,15 @@
 exact solution, Toro's test 3 with MFM, and Gresho L1(v_phi) against resolution for both
 schemes. Runs billow on the validation decks.
 Usage: mfm_validation.py BUILD_BIN_DIR INPUTS_DIR OUT_IMG_DIR"""
-import io
-import subprocess
-import sys
 import tempfile
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-bin_dir, inputs, img = sys.argv[1:4]
-
-
-def run(deck, out, *sets):
-    args = [f"{bin_dir}/billow", "run", f"{inputs}/{deck}", "--set", f"output.directory={out}",
-            "--set", "output.progress=never"]
-    for s in sets:
-        args += ["--set", s]
-    subprocess.run(args, check=True, stdout=subprocess.DEVNULL)
-    return h5py.File(f"{out}/snapshot_0001.hdf5", "r")["PartType0"]
-
-
-def exact(*args):
-    text = subprocess.run([f"{bin_dir}/billow_exact_profiles", *args], check=True,
-                          capture_output=True, text=True).stdout
-    return np.genfromtxt(io.StringIO(text), delimiter=",", names=True)
-
+from billow_runs import exact, img, run
 
 def tube_figure(runs, ref, title, path, xlim):
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))

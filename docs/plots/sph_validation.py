@@ -1,35 +1,15 @@
 """\\brief Validation figures of docs/schemes/sph.md: Sod 1D and Sedov 3D profiles against the
 exact solutions, and Gresho L1(v_phi) against resolution. Runs billow on the validation decks.
 Usage: sph_validation.py BUILD_BIN_DIR INPUTS_DIR OUT_IMG_DIR"""
-import io
-import subprocess
-import sys
 import tempfile
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-bin_dir, inputs, img = sys.argv[1:4]
-
-
-def run(deck, out, *sets):
-    args = [f"{bin_dir}/billow", "run", f"{inputs}/{deck}", "--set", f"output.directory={out}",
-            "--set", "output.progress=never"]
-    for s in sets:
-        args += ["--set", s]
-    subprocess.run(args, check=True, stdout=subprocess.DEVNULL)
-    return h5py.File(f"{out}/snapshot_0001.hdf5", "r")["PartType0"]
-
-
-def exact(*args):
-    text = subprocess.run([f"{bin_dir}/billow_exact_profiles", *args], check=True,
-                          capture_output=True, text=True).stdout
-    return np.genfromtxt(io.StringIO(text), delimiter=",", names=True)
-
+from billow_runs import exact, img, run
 
 tmp = tempfile.mkdtemp()
 

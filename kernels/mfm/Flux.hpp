@@ -191,7 +191,6 @@ struct MfmFluxPass {
 
     MfmFace<Kernel, Riemann, Mem> face; //!< the pair arithmetic
     double tick;                        //!< seconds per integer time unit
-    int ti_now;                         //!< current integer time
     int evaluation;                     //!< index of this evaluation
     Scalars c;                          //!< sound speeds, locals and ghosts
     Ints step_begin, step_end;          //!< current steps, locals and ghosts

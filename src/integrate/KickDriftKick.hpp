@@ -62,7 +62,7 @@ public:
         if constexpr (exchangesReactions()) {
             // The opening reactions need the fluxes of the state they are applied to: evaluate
             // again after the previous segment's closing kicks.
-            _scheme.force(_driver, all, _line, _ti_now);
+            _scheme.force(_driver, all, _line);
             check(all);
             chooseSteps(all);
             _scheme.reactions(_driver, _line, _ti_now, false, true);
@@ -71,7 +71,7 @@ public:
             return;
         }
         if (first) {
-            _scheme.force(_driver, all, _line, _ti_now);
+            _scheme.force(_driver, all, _line);
             check(all);
         }
         chooseSteps(all);
@@ -103,7 +103,7 @@ public:
         _report.active = static_cast<Index>(active.extent(0));
         _scheme.density(_driver, active, _line, _ti_now);
         _scheme.thermodynamics(_driver, active);
-        _scheme.force(_driver, active, _line, _ti_now);
+        _scheme.force(_driver, active, _line);
         const bool end = _ti_now == TimeLine::kTicks;
         if (!end)
             chooseSteps(active);

@@ -95,7 +95,7 @@ void checkLinearFields(int cells, double n_ngb, const std::string& limiter) {
     line.length = 1.0;
     Kokkos::deep_copy(p.integer(Field::StepBegin), 0);
     Kokkos::deep_copy(p.integer(Field::StepEnd), 0);
-    scheme.force(driver, all, line, 0);
+    scheme.force(driver, all, line);
     Kokkos::deep_copy(p.integer(Field::StepEnd), 4);
     scheme.reactions(driver, line, 0, false, true);
     const double w = 0.5 * 4 * line.tick(); // the owners' opening half step

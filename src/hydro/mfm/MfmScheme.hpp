@@ -137,11 +137,10 @@ public:
 
     //! Gradient, limiter and flux passes over `rows`: accelerations, de/dt, signal velocities
     //! and step limits.
-    void force(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line,
-               int ti_now) {
+    void force(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line) {
         gradients(driver, rows);
         limitGradients(driver, rows);
-        fluxes(driver, rows, line, ti_now);
+        fluxes(driver, rows, line);
     }
 
     //! Least-squares gradients of rho, P and v over `rows` (eq. 1.78-1.79), and div v.
@@ -181,16 +180,14 @@ public:
                     pass, rows);
     }
 
-    //! Riemann fluxes through the faces `rows` own (eq. 1.86), and their step limits; `rows`
-    //! are the particles whose steps end at ti_now.
-    void fluxes(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line,
-                int ti_now) {
+    //! Riemann fluxes through every face of `rows` (eq. 1.86) and their step limits; tags
+    //! `rows` as covered by this evaluation, for the reactions.
+    void fluxes(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line) {
         auto& p = driver.particles();
         ++_evaluation;
         kernels::MfmFluxPass<Kernel, Riemann, MemSpace> pass;
         pass.face = face(p);
         pass.tick = line.tick();
-        pass.ti_now = ti_now;
         pass.evaluation = _evaluation;
         pass.c = p.scalar(Field::SoundSpeed);
         pass.step_begin = p.integer(Field::StepBegin);
@@ -228,10 +225,8 @@ public:
         pass.closing_E = p.scalar(Field::ClosingEnergy);
         pass.opening_p = p.vector(Field::OpeningImpulse);
         pass.opening_E = p.scalar(Field::OpeningEnergy);
-        const IndexView<> all = allIndices("billow::Mfm::all", p.nLocal());
         driver.pass("billow::Mfm::reactions",
-                    kFaceGhosts | Field::EvaluatedAt | Field::EvaluatedStep | Field::StepEnd, pass,
-                    all);
+                    kFaceGhosts | Field::EvaluatedAt | Field::EvaluatedStep | Field::StepEnd, pass);
         if (closing)
             addImpulses(driver, Field::ClosingImpulse, Field::ClosingEnergy, -1);
     }
@@ -246,7 +241,6 @@ public:
     //! particles whose step begins at `skip_begin` (-1: none skipped).
     void addImpulses(HydroDriver<dim>& driver, Field momentum, Field energy, int skip_begin) const {
         auto& p = driver.particles();
-        const IndexView<> all = allIndices("billow::Mfm::all", p.nLocal());
         const auto m = p.m;
         const auto v = p.v;
         const auto v_kick = p.vector(Field::KickVelocity);
@@ -255,8 +249,9 @@ public:
         const auto step_begin = p.integer(Field::StepBegin);
         const auto dp = p.vector(momentum);
         const auto dE = p.scalar(energy);
-        forEachIndex(
-            "billow::Mfm::addImpulses", all, KOKKOS_LAMBDA(const Index q) {
+        Kokkos::parallel_for(
+            "billow::Mfm::addImpulses", Kokkos::RangePolicy<ExecSpace>(0, p.nLocal()),
+            KOKKOS_LAMBDA(const Index q) {
                 const bool mid_step = step_begin(q) != skip_begin;
                 for (int d = 0; d < dim; ++d) {
                     const double dv = dp(q, d) / m(q);

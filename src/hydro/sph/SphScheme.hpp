@@ -159,8 +159,7 @@ public:
     }
 
     //! Force pass over `rows`: accelerations, thermal rates, signal velocities and step limits.
-    void force(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line,
-               int /*ti_now*/ = 0) const {
+    void force(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line) const {
         auto& p = driver.particles();
         kernels::SphForcePass<Kernel, Conduction, MemSpace> pass;
         pass.params = _params;
