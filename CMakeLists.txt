@@ -62,8 +62,9 @@ set(BILLOW_KERNELS CubicSplineDef QuinticSplineDef WendlandC2Def WendlandC4Def W
     CACHE STRING "Kernel definitions to instantiate")
 set(BILLOW_DIMENSIONS 1 2 3 CACHE STRING "Dimensions to instantiate")
 # Each scheme variant: its header and its type, with @KERNEL@ standing for the kernel type, and
-# optionally the only kernels it is built for.
-set(BILLOW_SCHEMES sph sph_conduction mfm mfm_exact)
+# optionally the only kernels and dimensions it is built for.
+set(BILLOW_SCHEMES sph sph_conduction mfm mfm_exact sph_viscosity sph_conduction_viscosity
+    mfm_viscosity)
 set(BILLOW_SCHEME_sph_HEADER hydro/sph/SphScheme.hpp)
 set(BILLOW_SCHEME_sph_TYPE "SphScheme<@KERNEL@, false>")
 set(BILLOW_SCHEME_sph_conduction_HEADER hydro/sph/SphScheme.hpp)
@@ -74,6 +75,22 @@ set(BILLOW_SCHEME_mfm_exact_HEADER hydro/mfm/MfmScheme.hpp)
 set(BILLOW_SCHEME_mfm_exact_TYPE "MfmScheme<@KERNEL@, kernels::riemann::ExactSolver>")
 # The exact solver is the reference, several times HLLC's cost: only the thesis' MFM kernels.
 set(BILLOW_SCHEME_mfm_exact_KERNELS CubicSplineDef WendlandC6Def)
+# Physical viscosity (thesis chapter 4): the thesis' kernels, in 2D and 3D (shear needs two).
+set(BILLOW_SCHEME_sph_viscosity_HEADER hydro/sph/SphScheme.hpp)
+set(BILLOW_SCHEME_sph_viscosity_TYPE "SphScheme<@KERNEL@, false, true>")
+set(BILLOW_SCHEME_sph_conduction_viscosity_HEADER hydro/sph/SphScheme.hpp)
+set(BILLOW_SCHEME_sph_conduction_viscosity_TYPE "SphScheme<@KERNEL@, true, true>")
+set(BILLOW_SCHEME_mfm_viscosity_HEADER hydro/mfm/MfmScheme.hpp)
+set(BILLOW_SCHEME_mfm_viscosity_TYPE "MfmScheme<@KERNEL@, kernels::riemann::HllcSolver, true>")
+foreach(scheme sph_viscosity sph_conduction_viscosity mfm_viscosity)
+  set(BILLOW_SCHEME_${scheme}_KERNELS CubicSplineDef WendlandC6Def)
+  set(BILLOW_SCHEME_${scheme}_DIMENSIONS 2 3)
+endforeach()
+# A build may instantiate a subset of the variants (the CUDA compile check does).
+set(BILLOW_SCHEME_SUBSET "" CACHE STRING "Scheme variants to instantiate (empty: all)")
+if(BILLOW_SCHEME_SUBSET)
+  set(BILLOW_SCHEMES ${BILLOW_SCHEME_SUBSET})
+endif()
 set(BILLOW_INSTANTIATIONS)
 set(registry_includes "")
 set(registry_entries "")
@@ -87,6 +104,9 @@ foreach(scheme IN LISTS BILLOW_SCHEMES)
       continue()
     endif()
     foreach(dim IN LISTS BILLOW_DIMENSIONS)
+      if(DEFINED BILLOW_SCHEME_${scheme}_DIMENSIONS AND NOT dim IN_LIST BILLOW_SCHEME_${scheme}_DIMENSIONS)
+        continue()
+      endif()
       string(REPLACE "@KERNEL@" "kernels::SmoothingKernel<kernels::${kernel}, ${dim}>" type
              "${BILLOW_SCHEME_${scheme}_TYPE}")
       set(out ${PROJECT_BINARY_DIR}/generated/instantiations/${scheme}_${kernel}_${dim}d.cpp)
@@ -140,10 +160,16 @@ add_library(billow_core STATIC
   src/scenes/ShockTube.cpp
   src/scenes/Sedov.cpp
   src/scenes/Gresho.cpp
+  src/scenes/KelvinHelmholtz.cpp
+  src/scenes/ShearFlows.cpp
   src/analysis/ShockTube.cpp
   src/analysis/SedovSolution.cpp
+  src/analysis/ErfFit.cpp
+  src/analysis/KhiDiagnostics.cpp
+  src/analysis/KhiAnalysis.cpp
   src/app/BuildInfo.cpp
   src/app/Factory.cpp
+  src/app/Analyse.cpp
   ${BILLOW_INSTANTIATIONS})
 add_library(billow::core ALIAS billow_core)
 target_include_directories(billow_core PUBLIC ${PROJECT_SOURCE_DIR}/src

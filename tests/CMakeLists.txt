@@ -20,13 +20,15 @@ add_executable(billow_unit_tests
   unit/ExactRiemann.cpp
   unit/SedovSolution.cpp
   unit/SphTerms.cpp
-  unit/MfmTerms.cpp)
+  unit/MfmTerms.cpp
+  unit/PhysicalViscosity.cpp
+  unit/KhiDiagnostics.cpp)
 target_link_libraries(billow_unit_tests PRIVATE billow_test_main)
 gtest_discover_tests(billow_unit_tests PROPERTIES LABELS unit ENVIRONMENT OMP_PROC_BIND=false
                      DISCOVERY_TIMEOUT 60)
 
 add_executable(billow_physics_tests physics/FreeStreaming.cpp physics/BadState.cpp
-               physics/MfmGradients.cpp)
+               physics/MfmGradients.cpp physics/ViscousTerms.cpp)
 target_link_libraries(billow_physics_tests PRIVATE billow_test_main)
 gtest_discover_tests(billow_physics_tests PROPERTIES LABELS physics ENVIRONMENT OMP_PROC_BIND=false
                      DISCOVERY_TIMEOUT 60)
@@ -34,7 +36,7 @@ gtest_discover_tests(billow_physics_tests PROPERTIES LABELS physics ENVIRONMENT 
 # Full runs against exact solutions (seconds to a minute each): release builds only.
 add_executable(billow_validation_tests physics/SodShockTube.cpp physics/SedovBlast.cpp
                physics/GreshoVortex.cpp physics/PairingInstability.cpp
-               physics/MfmShockTubes.cpp)
+               physics/MfmShockTubes.cpp physics/ViscousFlows.cpp physics/KhiGrowth.cpp)
 target_link_libraries(billow_validation_tests PRIVATE billow_test_main)
 # One at a time: each uses every core, and OpenMP teams sharing cores spin-wait each other
 # into slowdowns of 10x and more.

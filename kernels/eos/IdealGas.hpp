@@ -24,6 +24,10 @@ struct IdealGas {
     BILLOW_FUNCTION double entropyFromEnergy(double rho, double u) const {
         return (gamma - 1.0) * u / math::pow(rho, gamma - 1.0);
     }
+    //! u from rho and P.
+    BILLOW_FUNCTION double energyFromPressure(double rho, double P) const {
+        return P / ((gamma - 1.0) * rho);
+    }
     //! Adiabatic sound speed c = sqrt(gamma P / rho).
     BILLOW_FUNCTION double soundSpeed(double rho, double P) const {
         return math::sqrt(gamma * P / rho);

@@ -1,8 +1,10 @@
 //! \brief The MFM flux pass (thesis eq. 1.86; Hopkins 2015 section 2.3): for each pair, the
 //! face area A_ij, the primitives reconstructed to the face in the face's frame, a Riemann
 //! problem along A_ij, and the fluxes of a face that moves with the contact (meshless finite
-//! mass: no mass flux, momentum flux p* A_ij, energy flux p* (S* |A_ij| + v_face . A_ij)).
-//! Also the signal-velocity Courant limit of the time step.
+//! mass: no mass flux, momentum flux p* A_ij, energy flux p* (S* |A_ij| + v_face . A_ij)),
+//! plus, when `Viscosity`, the Navier-Stokes fluxes -S A_ij and -(S v_face) . A_ij of the face
+//! stress (thesis eq. 4.1, 4.9, as GIZMO adds them). Also the signal-velocity Courant limit of
+//! the time step, and with viscosity the diffusion limit.
 #pragma once
 
 #include "Pair.hpp"
@@ -12,6 +14,7 @@
 #include "mfm/MfmParams.hpp"
 #include "mfm/Reconstruct.hpp"
 #include "riemann/Solvers.hpp"
+#include "viscosity/Braginskii.hpp"
 
 #include <Kokkos_Core.hpp>
 
@@ -40,7 +43,7 @@ struct FaceSide {
 //! The face between two particles and its fluxes (the arithmetic both the flux pass and the
 //! reaction pass do, bit for bit). Each pair is computed in the order of the particles' IDs
 //! (the lower ID is the left state), so i's and j's evaluations of the pair agree exactly.
-template <class Kernel, class Riemann, class Mem>
+template <class Kernel, class Riemann, class Mem, bool Viscosity = false>
 struct MfmFace {
     static constexpr int Dim = Kernel::dim; //!< dimension
     using Scalars = Kokkos::View<double*, Mem>;
@@ -99,6 +102,14 @@ struct MfmFace {
             w.v[d] = pairwiseLimit(w.v[d], v(k, d), v(l, d), f, p1, p2);
     }
 
+    //! The shear viscosity of particle k (from its P / rho) and its stress (eq. 4.21) from the
+    //! limited velocity gradient.
+    KOKKOS_INLINE_FUNCTION double stressOf(int k, double (&S)[Dim][Dim]) const {
+        double G[Dim][Dim];
+        return particleStress<Dim>(params.viscosity, grad_v, k,
+                                   params.eos.energyFromPressure(rho(k), P(k)), G, S);
+    }
+
     //! Momentum and energy fluxes from a to b through their face; dx_ab = x_b - x_a, and W_a,
     //! W_b the kernel at r with h_a, h_b. Returns false when the face has no area.
     KOKKOS_INLINE_FUNCTION bool faceFlux(int a, int b, const double (&dx_ab)[Dim], double W_a,
@@ -138,6 +149,20 @@ struct MfmFace {
         for (int d = 0; d < Dim; ++d)
             F_p[d] = star.p * A[d];
         F_E = star.p * (star.u * A_norm + v_face_A);
+        if constexpr (Viscosity) {
+            // The face stress is the mean of both sides' (Pi = P I - S, eq. 4.1); its work
+            // moves with the face velocity (eq. 4.9).
+            double S_a[Dim][Dim], S_b[Dim][Dim];
+            stressOf(a, S_a);
+            stressOf(b, S_b);
+            for (int d = 0; d < Dim; ++d) {
+                double SA = 0.0;
+                for (int e = 0; e < Dim; ++e)
+                    SA += 0.5 * (S_a[d][e] + S_b[d][e]) * A[e];
+                F_p[d] -= SA;
+                F_E -= SA * (v(a, d) + f * (v(b, d) - v(a, d)));
+            }
+        }
         return true;
     }
 
@@ -182,23 +207,24 @@ BILLOW_FUNCTION bool ownsPair(int step_i, bool j_evaluated, int step_j, std::int
 //! evaluated now (`rows`, whose steps end at ti_now): the rates of all of i's faces, the
 //! signal velocity and the step limit. Where i's kicks integrate a pair over other half steps
 //! than the pair's owner's (ownsPair), MfmReactionPass gives i the difference.
-template <class Kernel, class Riemann, class Mem>
+template <class Kernel, class Riemann, class Mem, bool Viscosity = false>
 struct MfmFluxPass {
     static constexpr int Dim = Kernel::dim; //!< dimension
     using Scalars = Kokkos::View<double*, Mem>;
     using Vectors = Kokkos::View<double* [Dim], Mem>;
     using Ints = Kokkos::View<int*, Mem>;
 
-    MfmFace<Kernel, Riemann, Mem> face; //!< the pair arithmetic
-    double tick;                        //!< seconds per integer time unit
-    int evaluation;                     //!< index of this evaluation
-    Scalars c;                          //!< sound speeds, locals and ghosts
-    Ints step_begin, step_end;          //!< current steps, locals and ghosts
-    Vectors acceleration;               //!< output dv/dt (locals)
-    Scalars rate;                       //!< output de/dt of the specific total energy (locals)
-    Scalars signal;                     //!< output max_j v_sig,ij (locals)
-    Scalars dt_limit;                   //!< output time-step limit (locals)
-    Ints evaluated_at, evaluated_step;  //!< output: `evaluation` and the step, for the reactions
+    MfmFace<Kernel, Riemann, Mem, Viscosity> face; //!< the pair arithmetic
+    double tick;                                   //!< seconds per integer time unit
+    int evaluation;                                //!< index of this evaluation
+    Scalars c;                                     //!< sound speeds, locals and ghosts
+    Ints step_begin, step_end;                     //!< current steps, locals and ghosts
+    Vectors acceleration;                          //!< output dv/dt (locals)
+    Scalars rate;                      //!< output de/dt of the specific total energy (locals)
+    Scalars signal;                    //!< output max_j v_sig,ij (locals)
+    Scalars dt_limit;                  //!< output time-step limit (locals)
+    Ints evaluated_at, evaluated_step; //!< output: `evaluation` and the step, for the reactions
+    Scalars dt_diffusion;              //!< viscosity only: output C h^2 / nu (locals)
 
     //! Per-particle sums, held in registers.
     struct Accumulator {
@@ -261,7 +287,14 @@ struct MfmFluxPass {
         // Courant condition on the particle's own size L_i = V_i^(1/d) (GIZMO's dt = 2 C L /
         // v_sig).
         const double L_i = dimensionRoot<Dim>(m_i / face.rho(i));
-        const double dt_courant = a.v_sig > 0.0 ? 2.0 * face.params.courant * L_i / a.v_sig : 1e300;
+        double dt_courant = a.v_sig > 0.0 ? 2.0 * face.params.courant * L_i / a.v_sig : 1e300;
+        if constexpr (Viscosity) {
+            double S[Dim][Dim];
+            const double eta = face.stressOf(i, S);
+            const double dt_nu = face.params.viscosity.diffusionStep(eta, face.rho(i), a.h_i);
+            dt_diffusion(i) = dt_nu;
+            dt_courant = dt_nu < dt_courant ? dt_nu : dt_courant;
+        }
         const double dt = stepLimit(dt_courant, a2, face.params.acceleration_eta, 2.0 * a.h_i,
                                     a.min_step, face.params.neighbour_step_ratio, tick);
         dt_limit(i) = dt;

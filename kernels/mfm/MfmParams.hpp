@@ -4,6 +4,7 @@
 #pragma once
 
 #include "eos/IdealGas.hpp"
+#include "viscosity/Braginskii.hpp"
 
 namespace billow::kernels {
 
@@ -23,6 +24,7 @@ struct MfmParams {
     double acceleration_eta = 0.025;   //!< eta of the acceleration criterion
     double neighbour_step_ratio = 4.0; //!< largest allowed dt_j / dt_i between neighbours
     double energy_floor = 1e-10;       //!< u >= energy_floor e when u = e - v^2 / 2 (see mfm.md)
+    PhysicalViscosity viscosity;       //!< physical viscosity (used when compiled in)
 };
 
 } // namespace billow::kernels

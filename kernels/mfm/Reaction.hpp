@@ -17,22 +17,22 @@ namespace billow::kernels {
 //! opening half step (if `opening`), kept apart because they land at different kicks. If q
 //! was evaluated too, its own kicks carry the pair over its own half steps, and w is the
 //! difference (zero with global steps). Must run on the state the flux pass saw.
-template <class Kernel, class Riemann, class Mem>
+template <class Kernel, class Riemann, class Mem, bool Viscosity = false>
 struct MfmReactionPass {
     static constexpr int Dim = Kernel::dim; //!< dimension
     using Scalars = Kokkos::View<double*, Mem>;
     using Vectors = Kokkos::View<double* [Dim], Mem>;
     using Ints = Kokkos::View<int*, Mem>;
 
-    MfmFace<Kernel, Riemann, Mem> face; //!< the pair arithmetic of the flux pass
-    double tick;                        //!< seconds per integer time unit
-    int ti_now;                         //!< current integer time
-    int evaluation;                     //!< index of the flux evaluation being answered
-    bool closing, opening;              //!< which of the owner's half steps to answer
-    Ints evaluated_at, evaluated_step;  //!< from the flux pass, locals and ghosts
-    Ints step_end;                      //!< owners' new step ends (opening), locals and ghosts
-    Vectors closing_p, opening_p;       //!< output: momentum impulses on q (locals)
-    Scalars closing_E, opening_E;       //!< output: energy impulses on q (locals)
+    MfmFace<Kernel, Riemann, Mem, Viscosity> face; //!< the pair arithmetic of the flux pass
+    double tick;                                   //!< seconds per integer time unit
+    int ti_now;                                    //!< current integer time
+    int evaluation;                                //!< index of the flux evaluation being answered
+    bool closing, opening;                         //!< which of the owner's half steps to answer
+    Ints evaluated_at, evaluated_step;             //!< from the flux pass, locals and ghosts
+    Ints step_end;                //!< owners' new step ends (opening), locals and ghosts
+    Vectors closing_p, opening_p; //!< output: momentum impulses on q (locals)
+    Scalars closing_E, opening_E; //!< output: energy impulses on q (locals)
 
     //! Impulse sums, held in registers.
     struct Accumulator {

@@ -1,7 +1,9 @@
 //! \brief The SPH force pass: the grad-h pressure force (thesis eq. 1.58/1.63), the adiabatic
 //! energy equation (eq. 1.64) or the entropy equation (eq. 1.60), artificial viscosity
 //! (eq. 2.11-2.13), artificial conductivity (eq. 2.6-2.7, compiled in only when `Conduction`),
-//! and the particle's time-step limit (eq. 2.20 and the acceleration criterion).
+//! physical viscosity (eq. 4.21-4.25 with the heating of eq. 4.32, compiled in only when
+//! `Viscosity`), and the particle's time-step limit (eq. 2.20, the acceleration criterion and,
+//! with viscosity, the diffusion limit).
 #pragma once
 
 #include "Pair.hpp"
@@ -9,6 +11,7 @@
 #include "sph/ArtificialConductivity.hpp"
 #include "sph/ArtificialViscosity.hpp"
 #include "sph/SphParams.hpp"
+#include "viscosity/Braginskii.hpp"
 
 #include <Kokkos_Core.hpp>
 
@@ -16,23 +19,26 @@ namespace billow::kernels {
 
 //! Gather pass over j with r < max(2 h_i, 2 h_j) (a symmetric list): each pair term is the
 //! exact negative of its partner's, so momentum and energy are conserved pairwise.
-template <class Kernel, bool Conduction, class Mem>
+template <class Kernel, bool Conduction, class Mem, bool Viscosity = false>
 struct SphForcePass {
     static constexpr int Dim = Kernel::dim; //!< dimension
     using Scalars = Kokkos::View<double*, Mem>;
     using Vectors = Kokkos::View<double* [Dim], Mem>;
     using Ints = Kokkos::View<int*, Mem>;
+    using Tensors = Kokkos::View<double* [Dim][Dim], Mem>;
 
     SphParams params;                               //!< options
     double tick;                                    //!< seconds per integer time unit
     Scalars m, h, rho, P, omega, c, alpha, balsara; //!< locals and ghosts
     Vectors v;                                      //!< velocities, locals and ghosts
     Scalars u, alpha_c;                             //!< conduction only, locals and ghosts
+    Tensors grad_v;                                 //!< viscosity only: eq. 4.22, locals and ghosts
     Ints step_begin, step_end;                      //!< current steps, locals and ghosts
     Vectors acceleration;                           //!< output dv/dt (locals)
     Scalars rate;                                   //!< output dA/dt or du/dt (locals)
     Scalars signal;                                 //!< output max_j v_sig,ij (locals)
     Scalars dt_limit;                               //!< output time-step limit (locals)
+    Scalars dt_diffusion;                           //!< viscosity only: output C h^2 / nu (locals)
 
     //! Per-particle sums, held in registers.
     struct Accumulator {
@@ -43,7 +49,17 @@ struct SphForcePass {
         int min_step;   //!< shortest current step among the neighbours
         double vi[Dim]; //!< v_i
         double h_i, rho_i, c_i, alpha_i, f_i, P_term_i, P_i, u_i, alpha_c_i; //!< i's state
+        double S_term_i[Dim][Dim]; //!< viscosity only: S_i / rho_i^2 (eq. 4.24-4.25)
+        double heating;            //!< viscosity only: S_i : G_i / rho_i (eq. 4.32)
+        double eta_i;              //!< viscosity only: eta_i
     };
+
+    //! The viscous stress of particle k (eq. 4.21) and its shear viscosity.
+    KOKKOS_INLINE_FUNCTION double stressOf(int k, double (&G)[Dim][Dim],
+                                           double (&S)[Dim][Dim]) const {
+        return particleStress<Dim>(params.viscosity, grad_v, k,
+                                   params.eos.energyFromPressure(rho(k), P(k)), G, S);
+    }
 
     //! Loads i's state into registers.
     KOKKOS_INLINE_FUNCTION void begin(int i, Accumulator& a) const {
@@ -64,6 +80,15 @@ struct SphForcePass {
         a.P_term_i = a.P_i / (omega(i) * a.rho_i * a.rho_i);
         a.u_i = Conduction ? u(i) : 0.0;
         a.alpha_c_i = Conduction ? alpha_c(i) : 0.0;
+        if constexpr (Viscosity) {
+            double G[Dim][Dim], S[Dim][Dim];
+            a.eta_i = stressOf(i, G, S);
+            a.heating = contract<Dim>(S, G) / a.rho_i;
+            const double inv_rho2 = 1.0 / (a.rho_i * a.rho_i);
+            for (int d = 0; d < Dim; ++d)
+                for (int e = 0; e < Dim; ++e)
+                    a.S_term_i[d][e] = S[d][e] * inv_rho2;
+        }
     }
 
     //! Adds the pair (i, j).
@@ -110,6 +135,21 @@ struct SphForcePass {
 
         for (int d = 0; d < Dim; ++d)
             a.a[d] += radial * pair.dx[d] * inv_r;
+
+        // Physical viscosity (eq. 4.24-4.25), with grad W(h_j) in j's term (the grad-h form's
+        // symmetrisation), so the pair terms are exact negatives and momentum is conserved.
+        if constexpr (Viscosity) {
+            double G_j[Dim][Dim], S_j[Dim][Dim];
+            stressOf(j, G_j, S_j);
+            const double w_i = m_j * F_i * inv_r;
+            const double w_j = m_j * F_j * inv_r / (rho_j * rho_j);
+            for (int d = 0; d < Dim; ++d) {
+                double sum = 0.0;
+                for (int e = 0; e < Dim; ++e)
+                    sum += (w_i * a.S_term_i[d][e] + w_j * S_j[d][e]) * pair.dx[e];
+                a.a[d] += sum;
+            }
+        }
         const int step_j = step_end(j) - step_begin(j);
         a.min_step = (step_j > 0 && (a.min_step <= 0 || step_j < a.min_step)) ? step_j : a.min_step;
     }
@@ -121,13 +161,21 @@ struct SphForcePass {
             acceleration(i, d) = a.a[d];
             a2 += a.a[d] * a.a[d];
         }
-        rate(i) = params.entropy ? params.eos.entropyRate(a.rho_i, a.du_diss)
-                                 : a.P_term_i * a.du_pdv + a.du_diss;
+        // Viscous heating S_i : G_i / rho_i (eq. 4.32; eq. 4.31 for the entropy) is exactly the
+        // work of the pair forces above with the gradient of eq. 4.22, so energy is conserved.
+        const double du_diss = Viscosity ? a.du_diss + a.heating : a.du_diss;
+        rate(i) = params.entropy ? params.eos.entropyRate(a.rho_i, du_diss)
+                                 : a.P_term_i * a.du_pdv + du_diss;
         signal(i) = a.v_sig;
         // Courant condition dt = C H / v_sig (eq. 2.20) and dt = sqrt(2 eta H / |a|), with H = 2h
         // the support radius (Gadget's h, for which the thesis' C = 0.15 was chosen).
         const double H_i = 2.0 * a.h_i;
-        const double dt_courant = a.v_sig > 0.0 ? params.courant * H_i / a.v_sig : 1e300;
+        double dt_courant = a.v_sig > 0.0 ? params.courant * H_i / a.v_sig : 1e300;
+        if constexpr (Viscosity) {
+            const double dt_nu = params.viscosity.diffusionStep(a.eta_i, a.rho_i, a.h_i);
+            dt_diffusion(i) = dt_nu;
+            dt_courant = dt_nu < dt_courant ? dt_nu : dt_courant;
+        }
         const double dt = stepLimit(dt_courant, a2, params.acceleration_eta, H_i, a.min_step,
                                     params.neighbour_step_ratio, tick);
         dt_limit(i) = dt;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "eos/IdealGas.hpp"
+#include "viscosity/Braginskii.hpp"
 
 namespace billow::kernels {
 
@@ -27,6 +28,7 @@ struct SphParams {
     double courant = 0.15;                  //!< C of eq. 2.20
     double acceleration_eta = 0.025;        //!< eta of the acceleration criterion
     double neighbour_step_ratio = 4.0;      //!< largest allowed dt_j / dt_i between neighbours
+    PhysicalViscosity viscosity;            //!< physical viscosity (used when compiled in)
 };
 
 } // namespace billow::kernels

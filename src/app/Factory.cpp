@@ -68,7 +68,7 @@ io::ParticleData loadInitialConditions(io::Deck& deck, io::RunConfig& config) {
         ics = io::readInitialConditions(scene.ic_file, scene.dimension);
         source = scene.ic_file;
     } else {
-        ics = scenes::generate(deck, scene);
+        ics = scenes::generate(deck, scene, config.units);
         source = deck.name() + " (generator " + scene.generator + ")";
     }
     reconcileBox(config, ics, deck);
@@ -97,6 +97,8 @@ PreparedRun prepareRun(io::Deck& deck) {
         variant += "+conduction";
     if (c.hydro.scheme == "mfm" && c.mfm.riemann != "hllc")
         variant += "+" + c.mfm.riemann;
+    if (c.physical_viscosity.mode != "off")
+        variant += "+viscosity";
     for (const auto& entry : compiledSimulations())
         if (variant == entry.scheme && c.hydro.kernel == entry.kernel &&
             c.scene.dimension == entry.dimension) {

@@ -4,6 +4,7 @@
 //! so each combination compiles in its own translation unit.
 #pragma once
 
+#include "analysis/KhiAnalysis.hpp"
 #include "app/BuildInfo.hpp"
 #include "app/Registry.hpp"
 #include "app/SimulationBase.hpp"
@@ -20,6 +21,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace billow {
@@ -37,6 +39,8 @@ public:
                   config.hydro.search_skin, Scheme::criterion),
           _integrator(_scheme, _driver, config.time) {
         checkSearchWidth();
+        if (config.analysis.khi)
+            _khi.emplace(config.analysis, config.scene.gamma);
     }
 
     std::string describe() const override {
@@ -97,6 +101,7 @@ private:
     KickDriftKick<Scheme> _integrator;
     int _snapshot_index = 0;
     std::string _diagnostics;
+    std::optional<analysis::KhiAnalysis> _khi; // analysis.khi: the diagnostics per snapshot
 };
 
 namespace Impl {
@@ -144,7 +149,13 @@ void Simulation<Scheme>::writeSnapshot(double t, const std::string& name) {
     meta.code = buildInfo();
     const auto path = std::filesystem::path(_config.output.directory) /
                       (name.empty() ? io::snapshotName(_snapshot_index++) : name);
-    io::writeSnapshot(path.string(), _driver.toHost(t), meta);
+    const io::ParticleData host = _driver.toHost(t);
+    io::writeSnapshot(path.string(), host, meta);
+    // The KHI diagnostics of every regular snapshot (not of a failure's last state).
+    if (_khi && name.empty()) {
+        _khi->add(host, path.string());
+        _khi->write(_config.output.directory);
+    }
 }
 
 template <class Scheme>

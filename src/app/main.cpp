@@ -1,4 +1,5 @@
 //! \brief The billow command line: run, check, info.
+#include "app/Analyse.hpp"
 #include "app/BuildInfo.hpp"
 #include "app/DefaultDeck.hpp"
 #include "app/Factory.hpp"
@@ -18,6 +19,8 @@ constexpr const char* kUsage =
     "                                                        lattice deck)\n"
     "       billow check DECK [--set section.key=value ...] validate DECK and its ICs, print\n"
     "                                                        the resolved deck\n"
+    "       billow analyse OUTDIR [--set analysis.key=value] the KHI diagnostics of OUTDIR's\n"
+    "                                                        snapshots (khi_*.csv)\n"
     "       billow info                                      version, Kokkos, back ends, HDF5\n"
     "Kokkos options (--kokkos-threads=N, ...) and environment variables pass through.\n";
 
@@ -71,6 +74,11 @@ int execute(const Command& c) {
         auto deck = loadDeck(c);
         auto prepared = billow::prepareRun(deck);
         return prepared.sim->run();
+    }
+    if (c.verb == "analyse" || c.verb == "analyze") {
+        if (c.deck.empty())
+            throw billow::InputError("analyse needs an output directory");
+        return billow::analyseRun(c.deck, c.overrides);
     }
     if (c.verb == "check") {
         if (c.deck.empty())

@@ -51,7 +51,8 @@ enum class FieldKind {
     X(ClosingImpulse, Vector, "ClosingReactionMomentum")                                           \
     X(ClosingEnergy, Scalar, "ClosingReactionEnergy")                                              \
     X(OpeningImpulse, Vector, "OpeningReactionMomentum")                                           \
-    X(OpeningEnergy, Scalar, "OpeningReactionEnergy")
+    X(OpeningEnergy, Scalar, "OpeningReactionEnergy")                                              \
+    X(DiffusionTimeStep, Scalar, "ViscousDiffusionTimeStep")
 
 //! Optional fields; positions, velocities, masses, h and IDs are always present.
 enum class Field : int {

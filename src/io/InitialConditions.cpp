@@ -163,4 +163,22 @@ ParticleData readInitialConditions(const std::string& path, int dimension) {
     return p;
 }
 
+ParticleData readSnapshot(const std::string& path, int dimension,
+                          const std::vector<std::string>& extras) {
+    ParticleData p = readInitialConditions(path, dimension);
+    h5::QuietErrors quiet;
+    h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    h5::Handle gas(H5Gopen2(file.id(), "/PartType0", H5P_DEFAULT), H5Gclose);
+    for (const auto& name : extras) {
+        if (!h5::exists(gas.id(), name))
+            continue;
+        const auto shape = h5::datasetShape(gas.id(), name);
+        const int columns = shape.size() == 2 ? static_cast<int>(shape[1]) : 1;
+        Dataset d{name, columns, {}};
+        readColumns(gas.id(), path, name, p.size(), columns, d.data);
+        p.extra.push_back(std::move(d));
+    }
+    return p;
+}
+
 } // namespace billow::io

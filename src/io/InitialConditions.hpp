@@ -4,6 +4,7 @@
 #include "io/ParticleData.hpp"
 
 #include <string>
+#include <vector>
 
 namespace billow::io {
 
@@ -13,6 +14,11 @@ namespace billow::io {
 //! Header Dimension (must match when present). Every problem throws InputError naming the file,
 //! the dataset and what was expected.
 ParticleData readInitialConditions(const std::string& path, int dimension);
+
+//! A billow (or Gadget) snapshot: readInitialConditions plus the datasets named in `extras`
+//! that the file has (e.g. Density, Pressure), as ParticleData::extra.
+ParticleData readSnapshot(const std::string& path, int dimension,
+                          const std::vector<std::string>& extras);
 
 //! Checks sizes and finiteness of host particle data from any source; throws InputError
 //! prefixed with `source`.

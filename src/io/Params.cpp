@@ -17,7 +17,9 @@ const std::vector<std::string>& schemeNames() {
 }
 
 const std::vector<std::string>& generatorNames() {
-    static const std::vector<std::string> names{"lattice", "shock_tube", "sedov", "gresho"};
+    static const std::vector<std::string> names{"lattice", "shock_tube",       "sedov",
+                                                "gresho",  "kelvin_helmholtz", "shear_ramp",
+                                                "mcnally", "shear_wave"};
     return names;
 }
 
@@ -143,6 +145,88 @@ MfmParams MfmParams::read(Deck& deck) {
     return p;
 }
 
+UnitsParams UnitsParams::read(Deck& deck) {
+    UnitsParams p;
+    SectionReader r(deck, "units");
+    auto positive = [&](const char* key, double& value) {
+        value = r.get(key, value);
+        if (!(value > 0.0))
+            r.fail(key, "a positive number");
+    };
+    positive("mass_in_g", p.mass_in_g);
+    positive("length_in_cm", p.length_in_cm);
+    positive("velocity_in_cm_per_s", p.velocity_in_cm_per_s);
+    positive("mean_molecular_weight", p.mean_molecular_weight);
+    r.finish();
+    return p;
+}
+
+PhysicalViscosityParams PhysicalViscosityParams::read(Deck& deck) {
+    PhysicalViscosityParams p;
+    SectionReader r(deck, "physical_viscosity");
+    p.mode = r.choice("mode", p.mode, {"off", "braginskii", "constant"});
+    if (p.mode == "braginskii") {
+        p.shear_fraction = r.get("shear_fraction", p.shear_fraction);
+        if (!(p.shear_fraction >= 0.0))
+            r.fail("shear_fraction", "a fraction of the Braginskii viscosity >= 0");
+        p.temperature = r.get("temperature", p.temperature);
+        if (!(p.temperature >= 0.0))
+            r.fail("temperature", "a temperature in K >= 0 (0: from each particle)");
+        p.coulomb_logarithm = r.get("coulomb_logarithm", p.coulomb_logarithm);
+        if (!(p.coulomb_logarithm > 0.0))
+            r.fail("coulomb_logarithm", "a positive number");
+    } else if (p.mode == "constant") {
+        p.shear_viscosity = r.require<double>("shear_viscosity");
+        if (!(p.shear_viscosity >= 0.0))
+            r.fail("shear_viscosity", "a dynamic viscosity eta >= 0 in internal units");
+    }
+    if (p.mode != "off") {
+        p.bulk_ratio = r.get("bulk_ratio", p.bulk_ratio);
+        if (!(p.bulk_ratio >= 0.0))
+            r.fail("bulk_ratio", "a ratio zeta / eta >= 0");
+        p.diffusion_courant = r.get("diffusion_courant", p.diffusion_courant);
+        if (!(p.diffusion_courant > 0.0 && p.diffusion_courant <= 1.0))
+            r.fail("diffusion_courant", "a number in (0, 1]");
+    }
+    r.finish();
+    return p;
+}
+
+AnalysisParams AnalysisParams::read(Deck& deck) {
+    AnalysisParams p;
+    SectionReader r(deck, "analysis");
+    p.khi = r.get("khi", p.khi);
+    p.wavelength = r.get("wavelength", p.wavelength);
+    if (!(p.wavelength >= 0.0))
+        r.fail("wavelength", "a wavelength >= 0 (0: half the box along x)");
+    p.interface = r.get("interface", p.interface);
+    if (!(p.interface >= 0.0))
+        r.fail("interface", "a height >= 0 above the box centre (0: a quarter of L_y)");
+    p.mode_sum = r.choice("mode_sum", p.mode_sum, {"thesis", "mcnally"});
+    auto bins = [&](const char* key, int& value) {
+        value = r.get(key, value);
+        if (value < 2 || value > 100000)
+            r.fail(key, "a bin count in [2, 100000]");
+    };
+    bins("height_bins", p.height_bins);
+    bins("width_density_bins", p.width_density_bins);
+    bins("width_bins", p.width_bins);
+    bins("erf_bins", p.erf_bins);
+    p.purity = r.get("purity", p.purity);
+    if (!(p.purity > 0.5 && p.purity <= 1.0))
+        r.fail("purity", "a fraction in (0.5, 1]");
+    p.mixed_threshold = r.get("mixed_threshold", p.mixed_threshold);
+    if (!(p.mixed_threshold > 0.0 && p.mixed_threshold < 0.5))
+        r.fail("mixed_threshold", "a fraction in (0, 0.5)");
+    p.erf_until = r.get("erf_until", p.erf_until);
+    p.growth_from = r.get("growth_from", p.growth_from);
+    p.growth_to = r.get("growth_to", p.growth_to);
+    if (p.growth_to != 0.0 && !(p.growth_to > p.growth_from))
+        r.fail("growth_to", "a time after analysis.growth_from (or 0: the last snapshot)");
+    r.finish();
+    return p;
+}
+
 TimeParams TimeParams::read(Deck& deck) {
     TimeParams p;
     SectionReader r(deck, "time");
@@ -193,8 +277,9 @@ OutputParams OutputParams::read(Deck& deck) {
 }
 
 RunConfig RunConfig::read(Deck& deck) {
-    static const std::vector<std::string> sections{"scene", "hydro", "viscosity", "conductivity",
-                                                   "mfm",   "time",  "output"};
+    static const std::vector<std::string> sections{
+        "scene", "hydro",  "viscosity", "conductivity", "mfm", "units", "physical_viscosity",
+        "time",  "output", "analysis"};
     for (const auto& entry : deck.root()) {
         if (!entry.first.IsScalar())
             throw InputError(deck.where(entry.first) + "section names must be plain names");
@@ -203,9 +288,9 @@ RunConfig RunConfig::read(Deck& deck) {
         for (const auto& s : sections)
             known = known || s == name;
         if (!known)
-            throw InputError(
-                deck.where(entry.first) + "unknown section '" + name +
-                "'; allowed: scene | hydro | viscosity | conductivity | mfm | time | output");
+            throw InputError(deck.where(entry.first) + "unknown section '" + name +
+                             "'; allowed: scene | hydro | viscosity | conductivity | mfm | units | "
+                             "physical_viscosity | time | output | analysis");
     }
     RunConfig c;
     c.scene = SceneParams::read(deck);
@@ -213,6 +298,9 @@ RunConfig RunConfig::read(Deck& deck) {
     c.viscosity = ViscosityParams::read(deck);
     c.conductivity = ConductivityParams::read(deck);
     c.mfm = MfmParams::read(deck);
+    c.units = UnitsParams::read(deck);
+    c.physical_viscosity = PhysicalViscosityParams::read(deck);
+    c.analysis = AnalysisParams::read(deck);
     c.time = TimeParams::read(deck);
     c.output = OutputParams::read(deck);
     return c;

@@ -73,6 +73,53 @@ struct MfmParams {
     static MfmParams read(Deck& deck);
 };
 
+//! `units:` the internal unit system in cgs (thesis table 2.1) and the gas' mean molecular
+//! weight; used where temperatures or physical viscosities enter.
+struct UnitsParams {
+    double mass_in_g = 1.989e43;                             //!< one mass unit (1e10 Msun)
+    double length_in_cm = 3.086e21;                          //!< one length unit (kpc)
+    double velocity_in_cm_per_s = 1e5;                       //!< one velocity unit (km/s)
+    double mean_molecular_weight = 4.0 / (1.0 + 3.0 * 0.76); //!< mu (neutral, X = 0.76)
+
+    //! Reads `units`.
+    static UnitsParams read(Deck& deck);
+};
+
+//! `physical_viscosity:` Navier-Stokes shear and bulk viscosity (thesis chapter 4).
+struct PhysicalViscosityParams {
+    std::string mode = "off";         //!< off | braginskii (eq. 4.3) | constant
+    double shear_fraction = 1.0;      //!< braginskii: fraction of eta (thesis table 4.1)
+    double temperature = 0.0;         //!< braginskii: fixed T in K (0: each particle's T)
+    double coulomb_logarithm = 37.8;  //!< braginskii: ln Lambda (Sijacki & Springel 2006)
+    double shear_viscosity = 0.0;     //!< constant: eta in internal units
+    double bulk_ratio = 0.0;          //!< zeta / eta
+    double diffusion_courant = 0.125; //!< C of dt <= C h^2 / nu
+
+    //! Reads `physical_viscosity`.
+    static PhysicalViscosityParams read(Deck& deck);
+};
+
+//! `analysis:` the thesis' KHI diagnostics (chapters 3-4), at every snapshot when `khi` is on
+//! and in `billow analyse`; bin counts and thresholds default to the thesis' values.
+struct AnalysisParams {
+    bool khi = false;                //!< compute the KHI diagnostics during the run
+    double wavelength = 0.0;         //!< lambda of eq. 3.1-3.3 (0: L_x / 2)
+    double interface = 0.0;          //!< y_int, above the box centre (0: L_y / 4)
+    std::string mode_sum = "thesis"; //!< thesis: upper half (eq. 3.1-3.4) | mcnally: both halves
+    int height_bins = 100;           //!< y bins of the billow height (section 3.1)
+    double purity = 0.95;            //!< colour purity of the billow's top and bottom bins
+    int width_density_bins = 20;     //!< density bins of the interface thresholds (3.5.1)
+    int width_bins = 115;            //!< y bins of the interface width (3.5.1)
+    double mixed_threshold = 0.1;    //!< fraction of the density jump for "mixed" (3.5.2)
+    int erf_bins = 127;              //!< y bins of the erf fit (eq. 3.5, section 3.6)
+    double erf_until = 4.0;          //!< last time averaged into the effective viscosity
+    double growth_from = 0.0;        //!< start of the ln M and ln E_y fit window
+    double growth_to = 0.0;          //!< end of the fit window (0: the last snapshot)
+
+    //! Reads `analysis`.
+    static AnalysisParams read(Deck& deck);
+};
+
 //! `time:` integration span and step control.
 struct TimeParams {
     double begin = 0.0;                //!< start time (default: the IC file's Time, else 0)
@@ -104,13 +151,16 @@ struct OutputParams {
 
 //! All sections of a deck.
 struct RunConfig {
-    SceneParams scene;               //!< scene section
-    HydroParams hydro;               //!< hydro section
-    ViscosityParams viscosity;       //!< viscosity section
-    ConductivityParams conductivity; //!< conductivity section
-    MfmParams mfm;                   //!< mfm section
-    TimeParams time;                 //!< time section
-    OutputParams output;             //!< output section
+    SceneParams scene;                          //!< scene section
+    HydroParams hydro;                          //!< hydro section
+    ViscosityParams viscosity;                  //!< viscosity section
+    ConductivityParams conductivity;            //!< conductivity section
+    MfmParams mfm;                              //!< mfm section
+    UnitsParams units;                          //!< units section
+    PhysicalViscosityParams physical_viscosity; //!< physical_viscosity section
+    AnalysisParams analysis;                    //!< analysis section
+    TimeParams time;                            //!< time section
+    OutputParams output;                        //!< output section
 
     //! Reads every section; rejects unknown sections and keys.
     static RunConfig read(Deck& deck);

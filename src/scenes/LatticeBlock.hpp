@@ -6,11 +6,13 @@
 #include "io/Params.hpp"
 #include "io/ParticleData.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace billow::scenes::Impl {
 
@@ -70,6 +72,29 @@ inline void appendBlock(io::ParticleData& p, const std::array<double, 3>& origin
                 p.masses.push_back(mass);
                 p.internal_energy.push_back(u);
             }
+}
+
+//! Fills the slab y in [y0, y1) of the box with cell-centred particles of mass `mass` at
+//! density ~rho: counts across the slab are rounded to tile it, the y cell absorbs the rounding
+//! so the cell volume stays mass / rho, and the y count is rounded last. Returns the realised
+//! density mass / cell volume (the caller checks it); energies and velocities are set later.
+inline double appendSlab(io::ParticleData& p, const std::vector<double>& box, int dim, double y0,
+                         double y1, double rho, double mass) {
+    const double spacing = std::pow(mass / rho, 1.0 / dim);
+    std::array<long, 3> cells = {1, 1, 1};
+    std::array<double, 3> cell = {0.0, 0.0, 0.0};
+    double transverse = 1.0;
+    for (int d = 0; d < dim; ++d) {
+        if (d == 1)
+            continue;
+        cells[d] = std::max(1L, std::lround(box[d] / spacing));
+        cell[d] = box[d] / static_cast<double>(cells[d]);
+        transverse *= cell[d];
+    }
+    cells[1] = std::max(1L, std::lround((y1 - y0) * rho * transverse / mass));
+    cell[1] = (y1 - y0) / static_cast<double>(cells[1]);
+    appendBlock(p, {0.0, y0, 0.0}, cell, cells, mass, 0.0, {0.0, 0.0, 0.0});
+    return mass / (cell[1] * transverse);
 }
 
 //! Gives the particles the ids 1..N in their order.

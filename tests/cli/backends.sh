@@ -22,4 +22,22 @@ mfm=(--set hydro.scheme=mfm --set hydro.kernel=cubic_spline --set hydro.neighbou
 steps=$(tail -1 mfm_a/diagnostics.csv | cut -d, -f2)
 [ "$steps" -ge 20 ] || fail "the MFM comparison should cover at least 20 steps, ran $steps"
 same_results mfm_a mfm_b
+# Physical viscosity in both schemes: a 3D shear wave (the sanitizer build has 1D and 3D).
+cat > viscous.yaml <<YAML
+scene:
+  dimension: 3
+  box: [1.0, 1.0, 1.0]
+  initial_conditions: {generator: shear_wave, spacing: 0.0625, amplitude: 0.05}
+hydro: {kernel: wendland_c6, neighbours: 100}
+physical_viscosity: {mode: constant, shear_viscosity: 0.01}
+time: {end: 0.2}
+output: {progress: never, snapshot_every: 0.1}
+YAML
+for scheme in sph mfm; do
+    "$billow" run viscous.yaml --set hydro.scheme=$scheme --set output.directory=visc_${scheme}_a \
+        > visc.log || fail "first binary, viscous $scheme: $(cat visc.log)"
+    "$second" run viscous.yaml --set hydro.scheme=$scheme --set output.directory=visc_${scheme}_b \
+        > visc.log || fail "second binary, viscous $scheme: $(cat visc.log)"
+    same_results visc_${scheme}_a visc_${scheme}_b
+done
 finish

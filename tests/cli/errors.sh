@@ -59,6 +59,20 @@ good mfm_limiter | sed 's/^time: {end: 0.1}/mfm: {limiter: minmod}\ntime: {end: 
 expect_error mfm_limiter "mfm_limiter.yaml" "mfm.limiter" "springel" "gizmo"
 good mfm_exact | sed 's/^hydro: {/hydro: {scheme: mfm, /; s/kernel: [a-z_0-9]*/kernel: quintic_spline/; s/^time: {end: 0.1}/mfm: {riemann: exact}\ntime: {end: 0.1}/' > mfm_exact.yaml
 expect_error mfm_exact "mfm_exact.yaml" "no mfm+exact scheme with kernel quintic_spline"
+good visc_mode | sed 's/^time: {end: 0.1}/physical_viscosity: {mode: spitzer}\ntime: {end: 0.1}/' > visc_mode.yaml
+expect_error visc_mode "visc_mode.yaml" "physical_viscosity.mode" "braginskii" "constant"
+good visc_eta | sed 's/^time: {end: 0.1}/physical_viscosity: {mode: constant}\ntime: {end: 0.1}/' > visc_eta.yaml
+expect_error visc_eta "visc_eta.yaml" "physical_viscosity.shear_viscosity"
+good visc_fraction | sed 's/^time: {end: 0.1}/physical_viscosity: {mode: braginskii, shear_fraction: -1}\ntime: {end: 0.1}/' > visc_fraction.yaml
+expect_error visc_fraction "visc_fraction.yaml" "physical_viscosity.shear_fraction" ">= 0"
+good visc_kernel | sed 's/kernel: cubic_spline/kernel: wendland_c2/; s/^time: {end: 0.1}/physical_viscosity: {mode: constant, shear_viscosity: 1.0}\ntime: {end: 0.1}/' > visc_kernel.yaml
+expect_error visc_kernel "visc_kernel.yaml" "no sph+conduction+viscosity scheme with kernel wendland_c2"
+good units_mu | sed 's/^time: {end: 0.1}/units: {mean_molecular_weight: 0}\ntime: {end: 0.1}/' > units_mu.yaml
+expect_error units_mu "units_mu.yaml" "units.mean_molecular_weight" "positive"
+good analysis_bins | sed 's/^time: {end: 0.1}/analysis: {khi: true, height_bins: 1}\ntime: {end: 0.1}/' > analysis_bins.yaml
+expect_error analysis_bins "analysis_bins.yaml" "analysis.height_bins" "[2, 100000]"
+good khi_layers | sed 's/dimension: 2/dimension: 2\n  gamma: 1.6666666666666667/; s/{generator: lattice, spacing: 0.125}/{generator: kelvin_helmholtz, spacing: 0.125, dense: {density: 2.0, pressure: 1.0}, light: {density: 1.0, pressure: 2.0}}/' > khi_layers.yaml
+expect_error khi_layers "khi_layers.yaml" "scene.initial_conditions.dense" "pressure equilibrium"
 
 good duplicate | sed 's/^time: {end: 0.1}/time: {end: 0.1, end: 0.2}/' > duplicate.yaml
 expect_error duplicate "duplicate.yaml:6:" "time.end' appears twice"

@@ -63,6 +63,22 @@ std::string inputPath(const std::string& relative) {
 
 namespace {
 
+// The (quantity, value) rows of a two-column CSV with a header.
+std::vector<std::pair<std::string, double>> readCsvText(const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::pair<std::string, double>> rows;
+    while (std::getline(in, line)) {
+        const auto comma = line.find(',');
+        if (comma != std::string::npos)
+            rows.emplace_back(line.substr(0, comma), std::stod(line.substr(comma + 1)));
+    }
+    return rows;
+}
+
+} // namespace
+
 std::vector<std::map<std::string, double>> readCsv(const std::string& path) {
     std::ifstream in(path);
     std::string line;
@@ -86,7 +102,12 @@ std::vector<std::map<std::string, double>> readCsv(const std::string& path) {
     return rows;
 }
 
-} // namespace
+std::map<std::string, double> readKhiSummary(const std::string& directory) {
+    std::map<std::string, double> summary;
+    for (const auto& row : readCsvText(directory + "/khi_summary.csv"))
+        summary[row.first] = row.second;
+    return summary;
+}
 
 SceneRun runScene(const std::string& deck_file, const std::vector<std::string>& overrides,
                   const std::string& tag) {

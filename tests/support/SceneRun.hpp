@@ -37,6 +37,12 @@ struct SceneRun {
 SceneRun runScene(const std::string& deck, const std::vector<std::string>& overrides,
                   const std::string& tag);
 
+//! The rows of a CSV file with a header line, by column name.
+std::vector<std::map<std::string, double>> readCsv(const std::string& path);
+
+//! khi_summary.csv of a run directory (analysis.khi), by quantity.
+std::map<std::string, double> readKhiSummary(const std::string& directory);
+
 //! Path of a deck under the source tree's inputs/.
 std::string inputPath(const std::string& relative);
 

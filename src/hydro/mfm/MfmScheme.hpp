@@ -7,6 +7,7 @@
 
 #include "hydro/BadParticle.hpp"
 #include "hydro/HydroDriver.hpp"
+#include "hydro/PhysicalViscosityModel.hpp"
 #include "hydro/SharedSteps.hpp"
 #include "hydro/SmoothingLengthSolver.hpp"
 #include "integrate/TimeLine.hpp"
@@ -24,15 +25,17 @@
 namespace billow {
 
 //! The MFM scheme with smoothing kernel `Kernel` and face Riemann solver `Riemann`
-//! (kernels::riemann::HllcSolver or ExactSolver).
-template <class Kernel, class Riemann>
+//! (kernels::riemann::HllcSolver or ExactSolver); `Viscosity` compiles the physical viscosity's
+//! face fluxes in.
+template <class Kernel, class Riemann, bool Viscosity = false>
 class MfmScheme {
 public:
     using KernelType = Kernel;              //!< smoothing kernel
     static constexpr int dim = Kernel::dim; //!< spatial dimension
     //! Registry key: the default solver is plain "mfm".
-    static constexpr const char* name =
-        std::is_same_v<Riemann, kernels::riemann::HllcSolver> ? "mfm" : "mfm+exact";
+    static constexpr const char* name = std::is_same_v<Riemann, kernels::riemann::HllcSolver>
+                                            ? (Viscosity ? "mfm+viscosity" : "mfm")
+                                            : (Viscosity ? "mfm+exact+viscosity" : "mfm+exact");
     //! A face exists wherever either particle's kernel reaches the other.
     static constexpr NeighborCriterion criterion = NeighborCriterion::Symmetric;
     //! Each pair's flux is integrated by one owner and answered by reactions() (conservative
@@ -53,6 +56,7 @@ public:
         p.courant = c.time.courant;
         p.acceleration_eta = c.time.acceleration_eta;
         p.neighbour_step_ratio = c.time.neighbour_step_ratio;
+        p.viscosity = physicalViscosityOf(c);
     }
 
     //! The options.
@@ -62,7 +66,8 @@ public:
 
     //! Fields this scheme allocates.
     FieldMask fields() const {
-        return kCoreFields | Field::InternalEnergy | Field::TotalEnergy | Field::Density |
+        const FieldMask viscous = Viscosity ? FieldMask(Field::DiffusionTimeStep) : FieldMask();
+        return viscous | kCoreFields | Field::InternalEnergy | Field::TotalEnergy | Field::Density |
                Field::Pressure | Field::SoundSpeed | Field::Acceleration | Field::ThermalRate |
                Field::KickVelocity | Field::KickThermal | Field::SignalVelocity |
                Field::TimeStepLimit | Field::StepBegin | Field::StepEnd |
@@ -185,7 +190,7 @@ public:
     void fluxes(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line) {
         auto& p = driver.particles();
         ++_evaluation;
-        kernels::MfmFluxPass<Kernel, Riemann, MemSpace> pass;
+        kernels::MfmFluxPass<Kernel, Riemann, MemSpace, Viscosity> pass;
         pass.face = face(p);
         pass.tick = line.tick();
         pass.evaluation = _evaluation;
@@ -198,6 +203,8 @@ public:
         pass.dt_limit = p.scalar(Field::TimeStepLimit);
         pass.evaluated_at = p.integer(Field::EvaluatedAt);
         pass.evaluated_step = p.integer(Field::EvaluatedStep);
+        if constexpr (Viscosity)
+            pass.dt_diffusion = p.scalar(Field::DiffusionTimeStep);
         driver.pass("billow::Mfm::flux",
                     kFaceGhosts | Field::SoundSpeed | Field::StepBegin | Field::StepEnd, pass,
                     rows);
@@ -211,7 +218,7 @@ public:
     void reactions(HydroDriver<dim>& driver, const TimeLine& line, int ti_now, bool closing,
                    bool opening) const {
         auto& p = driver.particles();
-        kernels::MfmReactionPass<Kernel, Riemann, MemSpace> pass;
+        kernels::MfmReactionPass<Kernel, Riemann, MemSpace, Viscosity> pass;
         pass.face = face(p);
         pass.tick = line.tick();
         pass.ti_now = ti_now;
@@ -267,8 +274,8 @@ public:
     }
 
     //! The pair arithmetic's views of the current particle storage.
-    kernels::MfmFace<Kernel, Riemann, MemSpace> face(const ParticleSet<dim>& p) const {
-        kernels::MfmFace<Kernel, Riemann, MemSpace> f;
+    kernels::MfmFace<Kernel, Riemann, MemSpace, Viscosity> face(const ParticleSet<dim>& p) const {
+        kernels::MfmFace<Kernel, Riemann, MemSpace, Viscosity> f;
         f.params = _params;
         f.m = p.m;
         f.h = p.h;

@@ -1,12 +1,14 @@
-//! \brief SphScheme<Kernel, Conduction>: OpenGadget3-flavoured SPH (thesis chapter 1.2 and
-//! 2.3) as a sequence of passes on the generic driver: the density pass with the h iteration,
-//! the force pass, and the wake-up pass. docs/schemes/sph.md maps each equation to its code.
+//! \brief SphScheme<Kernel, Conduction, Viscosity>: OpenGadget3-flavoured SPH (thesis chapter
+//! 1.2 and 2.3) as a sequence of passes on the generic driver: the density pass with the h
+//! iteration, the velocity-gradient pass of the physical viscosity (chapter 4, when compiled
+//! in), the force pass, and the wake-up pass. docs/schemes/sph.md maps each equation to its code.
 #pragma once
 
 #include "core/BadStateError.hpp"
 #include "core/Select.hpp"
 #include "hydro/BadParticle.hpp"
 #include "hydro/HydroDriver.hpp"
+#include "hydro/PhysicalViscosityModel.hpp"
 #include "hydro/SharedSteps.hpp"
 #include "hydro/SmoothingLengthSolver.hpp"
 #include "integrate/TimeLine.hpp"
@@ -14,6 +16,7 @@
 #include "io/Params.hpp"
 #include "sph/Density.hpp"
 #include "sph/Force.hpp"
+#include "viscosity/SphVelocityGradient.hpp"
 
 #include <sstream>
 #include <stdexcept>
@@ -21,13 +24,17 @@
 namespace billow {
 
 //! The SPH scheme with smoothing kernel `Kernel`; `Conduction` compiles the artificial
-//! conductivity into the passes (and allocates its fields) when true.
-template <class Kernel, bool Conduction>
+//! conductivity and `Viscosity` the physical viscosity into the passes (and allocates their
+//! fields) when true.
+template <class Kernel, bool Conduction, bool Viscosity = false>
 class SphScheme {
 public:
     using KernelType = Kernel;              //!< smoothing kernel
     static constexpr int dim = Kernel::dim; //!< spatial dimension
-    static constexpr const char* name = Conduction ? "sph+conduction" : "sph"; //!< registry key
+    //! Registry key.
+    static constexpr const char* name =
+        Conduction ? (Viscosity ? "sph+conduction+viscosity" : "sph+conduction")
+                   : (Viscosity ? "sph+viscosity" : "sph");
     //! The force pass needs every j with i inside j's support as well as j inside i's.
     static constexpr NeighborCriterion criterion = NeighborCriterion::Symmetric;
 
@@ -52,6 +59,7 @@ public:
         p.courant = c.time.courant;
         p.acceleration_eta = c.time.acceleration_eta;
         p.neighbour_step_ratio = c.time.neighbour_step_ratio;
+        p.viscosity = physicalViscosityOf(c);
     }
 
     //! The options.
@@ -71,6 +79,8 @@ public:
             f = f | Field::Entropy;
         if (Conduction)
             f = f | Field::ConductivityAlpha;
+        if (Viscosity)
+            f = f | Field::VelocityGradient | Field::DiffusionTimeStep;
         return f;
     }
 
@@ -158,10 +168,21 @@ public:
         ExecSpace().fence();
     }
 
-    //! Force pass over `rows`: accelerations, thermal rates, signal velocities and step limits.
+    //! Force pass over `rows`: accelerations, thermal rates, signal velocities and step limits
+    //! (after the velocity gradients of `rows` when the physical viscosity is on).
     void force(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line) const {
         auto& p = driver.particles();
-        kernels::SphForcePass<Kernel, Conduction, MemSpace> pass;
+        if constexpr (Viscosity) {
+            kernels::SphVelocityGradientPass<Kernel, MemSpace> gradient;
+            gradient.m = p.m;
+            gradient.v = p.v;
+            gradient.h = p.h;
+            gradient.rho = p.scalar(Field::Density);
+            gradient.grad_v = p.tensor(Field::VelocityGradient);
+            driver.pass("billow::Sph::velocityGradient", FieldBit::Mass | FieldBit::Velocity,
+                        gradient, rows);
+        }
+        kernels::SphForcePass<Kernel, Conduction, MemSpace, Viscosity> pass;
         pass.params = _params;
         pass.tick = line.tick();
         pass.m = p.m;
@@ -177,6 +198,10 @@ public:
             pass.u = p.scalar(Field::InternalEnergy);
             pass.alpha_c = p.scalar(Field::ConductivityAlpha);
         }
+        if constexpr (Viscosity) {
+            pass.grad_v = p.tensor(Field::VelocityGradient);
+            pass.dt_diffusion = p.scalar(Field::DiffusionTimeStep);
+        }
         pass.step_begin = p.integer(Field::StepBegin);
         pass.step_end = p.integer(Field::StepEnd);
         pass.acceleration = p.vector(Field::Acceleration);
@@ -189,6 +214,8 @@ public:
                            Field::StepEnd;
         if constexpr (Conduction)
             ghosts = ghosts | Field::InternalEnergy | Field::ConductivityAlpha;
+        if constexpr (Viscosity)
+            ghosts = ghosts | Field::VelocityGradient;
         driver.pass("billow::Sph::force", ghosts, pass, rows);
     }
 

@@ -1,0 +1,68 @@
+//! \brief The SPH velocity-gradient pass of the physical viscosity: dv_a / dx_b of thesis
+//! eq. 4.22 (its trace is eq. 4.23), from which the force pass builds the stress of eq. 4.21.
+#pragma once
+
+#include "Pair.hpp"
+
+#include <Kokkos_Core.hpp>
+
+namespace billow::kernels {
+
+//! Gather pass over j within 2 h_i: G_i,ab = (1 / rho_i) sum_j m_j (v_j - v_i)_a
+//! (grad_i W_ij(h_i))_b. Reads only fields it never writes.
+template <class Kernel, class Mem>
+struct SphVelocityGradientPass {
+    static constexpr int Dim = Kernel::dim; //!< dimension
+    using Scalars = Kokkos::View<double*, Mem>;
+    using Vectors = Kokkos::View<double* [Dim], Mem>;
+    using Tensors = Kokkos::View<double* [Dim][Dim], Mem>;
+
+    Scalars m;      //!< masses (locals and ghosts)
+    Vectors v;      //!< velocities (locals and ghosts)
+    Scalars h, rho; //!< smoothing lengths and densities (locals)
+    Tensors grad_v; //!< output G_i (locals)
+
+    //! Per-particle sums, held in registers.
+    struct Accumulator {
+        double G[Dim][Dim]; //!< sum m_j (v_j - v_i)_a (grad W)_b
+        double vi[Dim];     //!< v_i
+        double h_i;         //!< h_i
+    };
+
+    //! Loads i's state.
+    KOKKOS_INLINE_FUNCTION void begin(int i, Accumulator& a) const {
+        for (int d = 0; d < Dim; ++d) {
+            a.vi[d] = v(i, d);
+            for (int e = 0; e < Dim; ++e)
+                a.G[d][e] = 0.0;
+        }
+        a.h_i = h(i);
+    }
+
+    //! Adds particle j; dW/dr vanishes beyond i's support, so list padding is harmless.
+    KOKKOS_INLINE_FUNCTION void interact(int i, int j, const PairGeometry<Dim>& pair,
+                                         Accumulator& a) const {
+        (void)i;
+        if (!(pair.r > 0.0))
+            return;
+        // grad_i W_ij = dW/dr (x_i - x_j) / r.
+        const double F = m(j) * Kernel::dWdr(pair.r, a.h_i) / pair.r;
+        if (F == 0.0)
+            return;
+        for (int d = 0; d < Dim; ++d) {
+            const double dv = v(j, d) - a.vi[d];
+            for (int e = 0; e < Dim; ++e)
+                a.G[d][e] += F * dv * pair.dx[e];
+        }
+    }
+
+    //! Stores G_i.
+    KOKKOS_INLINE_FUNCTION void finish(int i, const Accumulator& a) const {
+        const double inv_rho = 1.0 / rho(i);
+        for (int d = 0; d < Dim; ++d)
+            for (int e = 0; e < Dim; ++e)
+                grad_v(i, d, e) = a.G[d][e] * inv_rho;
+    }
+};
+
+} // namespace billow::kernels
