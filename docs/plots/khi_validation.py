@@ -36,7 +36,7 @@ def summary(out):
 
 def ramp_growth():
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-    for label, sets in (("SPH WC6 100", ()), ("MFM cubic 20", MFM)):
+    for label, sets in (("SPH WC6 54", ()), ("MFM cubic 20", MFM)):
         out = f"{tmp}/ramp_{label.split()[0]}"
         run("khi/shear_ramp_2d.yaml", out, *sets)
         mode, energy, s = csv(out, "khi_mode.csv"), csv(out, "khi_energy.csv"), summary(out)
@@ -69,7 +69,7 @@ def shear_layer(sets, name, fraction):
 
 def viscosity_fit():
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-    for label, sets, marker in (("SPH WC6 100", (), "o"), ("MFM cubic 20", MFM, "s")):
+    for label, sets, marker in (("SPH WC6 54", (), "o"), ("MFM cubic 20", MFM, "s")):
         name = label.split()[0]
         own = summary(shear_layer(sets, name, "0"))["nu_mean"]
         nu_in, nu_fit = [], []
@@ -134,7 +134,7 @@ def shear_wave():
 
 def threshold_scan():
     """Thesis section 4.4: the fraction of eta at which the growth of M turns negative, on
-    the 2D slice at resolution 0.5 (SPH WC6 100, CD, TDAC), t <= tau_KH, fit from t = 0.15."""
+    the 2D slice at resolution 0.5 (SPH WC6 54, CD, TDAC), t <= tau_KH, fit from t = 0.15."""
     fractions = ["0", "5e-4", "1e-3", "1.5e-3", "2e-3", "2.5e-3", "5e-3"]
     nu_of = dict(TABLE_41 + [("0", 0.0), ("5e-3", 146.902)])
     rates = []

@@ -1,7 +1,8 @@
 # The thesis' Kelvin-Helmholtz set-up (Beck et al. 2015; thesis section 2.2, eq. 2.3-2.5) in
 # a 2D slice of the thesis' box (256 x 256, ~98k particles at resolution 1) in the thesis'
-# final SPH configuration: Wendland C6 at 100 neighbours (2D: the support radius of ~295 in
-# 3D at the same spacing), Cullen-Dehnen switch with Balsara limiter, time-dependent
+# final SPH configuration: Wendland C6 at 54 neighbours (the 2D count inside the support
+# radius of 295 in 3D, in lattice spacings: N_2D = pi (3 N_3D / 4 pi)^(2/3)), Cullen-Dehnen
+# switch with Balsara limiter, time-dependent
 # conductivity, block steps with the wake-up limiter. Internal units of table 2.1 (1e10 Msun,
 # kpc, km/s). resolution 0.25 (~6k particles) runs on a laptop in minutes.
 scene:
@@ -22,7 +23,7 @@ units:
 hydro:
   scheme: sph
   kernel: wendland_c6
-  neighbours: 100                # 2D: pi (2h)^2 / dx^2, the support of ~295 in 3D
+  neighbours: 54                 # 2D: the support radius of 295 in 3D, in spacings
 viscosity:
   mode: cullen_dehnen
 conductivity:

@@ -13,7 +13,7 @@ scene:
 hydro:
   scheme: sph
   kernel: wendland_c6
-  neighbours: 100
+  neighbours: 54                 # 2D: the support radius of 295 in 3D, in spacings
 viscosity:
   mode: cullen_dehnen
 conductivity:

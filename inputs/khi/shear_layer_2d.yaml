@@ -21,7 +21,7 @@ units:
 hydro:
   scheme: sph
   kernel: wendland_c6
-  neighbours: 100                # 2D: the support of ~295 in 3D
+  neighbours: 54                 # 2D: the support radius of 295 in 3D, in spacings
 viscosity:
   mode: cullen_dehnen
 conductivity:

@@ -27,8 +27,8 @@ cat > viscous.yaml <<YAML
 scene:
   dimension: 3
   box: [1.0, 1.0, 1.0]
-  initial_conditions: {generator: shear_wave, spacing: 0.0625, amplitude: 0.05}
-hydro: {kernel: wendland_c6, neighbours: 100}
+  initial_conditions: {generator: shear_wave, spacing: 0.125, amplitude: 0.05}
+hydro: {kernel: wendland_c6, neighbours: 50}
 physical_viscosity: {mode: constant, shear_viscosity: 0.01}
 time: {end: 0.2}
 output: {progress: never, snapshot_every: 0.1}

@@ -63,7 +63,7 @@ TEST(ViscousFlows, ShearWaveDecaysAtTheViscousRate) {
 double fittedNu(const std::vector<std::string>& scheme, const char* fraction,
                 const std::string& tag) {
     auto options = with(scheme, std::string("physical_viscosity.shear_fraction=") + fraction);
-    options.push_back("scene.box=[8.0, 256.0]"); // > the search radius 6.2
+    options.push_back("scene.box=[8.0, 256.0]"); // > the search radius (4.6)
     options.push_back("scene.initial_conditions.spacing=1.0");
     const auto run = runScene("khi/shear_layer_2d.yaml", options, tag);
     const double nu = readKhiSummary(run.directory).at("nu_mean");
