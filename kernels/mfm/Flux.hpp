@@ -289,9 +289,10 @@ struct MfmFluxPass {
         const double L_i = dimensionRoot<Dim>(m_i / face.rho(i));
         double dt_courant = a.v_sig > 0.0 ? 2.0 * face.params.courant * L_i / a.v_sig : 1e300;
         if constexpr (Viscosity) {
-            double S[Dim][Dim];
-            const double eta = face.stressOf(i, S);
-            const double dt_nu = face.params.viscosity.diffusionStep(eta, face.rho(i), a.h_i);
+            const auto& params = face.params;
+            const double eta =
+                params.viscosity.shear(params.eos.energyFromPressure(face.rho(i), face.P(i)));
+            const double dt_nu = params.viscosity.diffusionStep(eta, face.rho(i), a.h_i);
             dt_diffusion(i) = dt_nu;
             dt_courant = dt_nu < dt_courant ? dt_nu : dt_courant;
         }
