@@ -91,11 +91,12 @@ void KhiAnalysis::write(const std::string& directory) const {
     };
     table("khi_height.csv", "time,height", [](const KhiRow& r) { return number(r.height); });
     table("khi_mode.csv", "time,mode_amplitude", [](const KhiRow& r) { return number(r.mode); });
-    table("khi_energy.csv", "time,kinetic,kinetic_y,internal,total,entropy_per_volume",
+    table("khi_energy.csv",
+          "time,kinetic,kinetic_y,internal,total,entropy_per_volume,mean_log_entropy",
           [](const KhiRow& r) {
               const auto& e = r.energy;
               return number(e.kinetic) + "," + number(e.kinetic_y) + "," + number(e.internal) +
-                     "," + number(e.total) + "," + number(e.entropy);
+                     "," + number(e.total) + "," + number(e.entropy) + "," + number(e.log_entropy);
           });
     table("khi_width.csv", "time,interface_width", [](const KhiRow& r) { return number(r.width); });
     table("khi_mixing.csv", "time,mixed_fraction", [](const KhiRow& r) { return number(r.mixed); });

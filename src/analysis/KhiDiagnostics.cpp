@@ -161,12 +161,15 @@ KhiEnergies energies(const KhiFrame& f, double gamma) {
         e.internal += f.m[k] * f.u[k];
         const double V = f.m[k] / f.rho[k];
         volume += V;
-        e.entropy += f.P[k] / std::pow(f.rho[k], gamma) * V;
+        const double A = f.P[k] / std::pow(f.rho[k], gamma);
+        e.entropy += A * V;
+        e.log_entropy += f.m[k] * std::log(A);
     }
     if (mass > 0.0) {
         e.kinetic /= mass;
         e.kinetic_y /= mass;
         e.internal /= mass;
+        e.log_entropy /= mass;
     }
     e.total = e.kinetic + e.internal;
     e.entropy = volume > 0.0 ? e.entropy / volume : 0.0;

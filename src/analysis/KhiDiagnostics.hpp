@@ -69,6 +69,10 @@ struct KhiEnergies {
     double internal = 0.0;  //!< <u>
     double total = 0.0;     //!< kinetic + internal
     double entropy = 0.0;   //!< sum A_i V_i / sum V_i, A = P / rho^gamma, V = m / rho
+    //! <ln A>, mass-weighted: the specific entropy s / c_v up to a constant. Unlike the mean
+    //! of A, which falls as layers of equal pressure mix (A is convex in T at fixed P), it can
+    //! only rise in an adiabatic, closed system.
+    double log_entropy = 0.0;
 };
 
 //! The energies and entropy of `f` (thesis 3.4).

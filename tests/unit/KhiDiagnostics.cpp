@@ -103,6 +103,7 @@ TEST(KhiDiagnostics, EnergiesAndEntropy) {
     // Volumes 1, 1, 1.5, 1.5; A = P / rho^gamma with P = 2/3.
     const double A1 = 2.0 / 3.0, A2 = 2.0 / 3.0 / std::pow(2.0, 5.0 / 3.0);
     EXPECT_NEAR(e.entropy, (2 * A1 + 3 * A2) / 5.0, 1e-15);
+    EXPECT_NEAR(e.log_entropy, (2 * std::log(A1) + 6 * std::log(A2)) / 8.0, 1e-15);
 }
 
 TEST(KhiDiagnostics, InterfaceWidthAndMixedFraction) {
