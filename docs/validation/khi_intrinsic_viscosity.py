@@ -2,8 +2,8 @@
 in section 3.6: the Beck et al. (2015) set-up without perturbation (inputs/khi/beck_2015_3d.yaml
 at the thesis' spacing, in a slab 8 kpc wide in x, since the unperturbed flow depends on y
 alone, and 128 kpc high with layers 64 kpc thick, since the interfaces diffuse over less than
-10 kpc by t = 4), the erf fit of eq. 3.5 to the mean v_x of 127 bins of the upper half at t = 1, 2, 3, 4,
-averaged. Configurations: the thesis' SPH of chapter 3 (Wendland C6, constant conductivity,
+10 kpc by t = 4), the erf fit of eq. 3.5 to the mean v_x of 127 bins of the upper half at
+t = 1, 2, 3, 4, averaged. Configurations: the thesis' SPH of chapter 3 (Wendland C6, constant conductivity,
 Cullen-Dehnen switch, wake-up) at 150 and 295 neighbours and MFM with the cubic spline at 32
 (28 minutes on 2 cores). MFM with Wendland C6 at 295 costs about an hour more here and
 is left to a larger machine (add it to CONFIGS).
@@ -43,9 +43,9 @@ rows = ["| configuration | nu at t = 1, 2, 3, 4 | mean nu | wall s |", "|---|---
 for name, sets in CONFIGS:
     out, seconds = run(name, sets)
     fits = np.genfromtxt(f"{out}/khi_viscosity.csv", delimiter=",", names=True)
-    nus = [f"{v:.2f}" for t, v in zip(fits["time"], fits["nu_fit"]) if t > 0]
-    mean = np.mean([v for t, v in zip(fits["time"], fits["nu_fit"]) if t > 0])
-    rows.append(f"| {name} | {', '.join(nus)} | {mean:.2f} | {seconds:.0f} |")
+    nu = fits["nu_fit"][fits["time"] > 0]
+    rows.append(f"| {name} | {', '.join(f'{v:.2f}' for v in nu)} | {np.mean(nu):.2f} | "
+                f"{seconds:.0f} |")
     print(rows[-1], flush=True)
 
 target = f"{docs_dir}/validation/khi_intrinsic_viscosity.md"

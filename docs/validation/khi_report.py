@@ -170,8 +170,9 @@ discussion comes from `docs/validation/khi_discussion.md`.
 The thesis' sequence of SPH configurations (section 2.3) and its MFM runs (sections 2.4, 3)
 on the 2D slice of the Beck et al. (2015) box, `inputs/khi/beck_2015_2d.yaml`, at resolution
 {resolution} (it scales the particles per unit length: about {float(resolution) ** 2 * 98:.0f}k
-particles against the slice's 98k at the thesis' spacing), to t = 8 with snapshots every 0.25. Neighbour numbers are the 2D counts inside the support radius of the
-thesis' 3D numbers (N_2D = pi (3 N_3D / 4 pi)^(2/3): 295 -> 54, 64 -> 19, 50 -> 16, 32 -> 12).
+particles against the slice's 98k at the thesis' spacing), to t = 8 with snapshots every 0.25.
+Neighbour numbers are the 2D counts inside the support radius of the thesis' 3D numbers
+(N_2D = pi (3 N_3D / 4 pi)^(2/3): 295 -> 54, 64 -> 19, 50 -> 16, 32 -> 12).
 The full-resolution 3D decks for a GPU or a cluster node are `inputs/khi/beck_2015_3d.yaml`
 and `inputs/khi/read_2010_3d.yaml`.
 
@@ -180,9 +181,8 @@ and `inputs/khi/read_2010_3d.yaml`.
 """ + "\n".join(rows) + f"""
 
 Columns: billow height (thesis 3.1), the least-squares growth rate of ln M (eq. 3.4) up to
-tau_KH, the mixed fraction (3.5.2) at the
-end, the interface width (3.5.1) at t = 2, the relative drift of the total energy, and the
-wall time on this machine (2 cores, OpenMP).
+tau_KH, the mixed fraction (3.5.2) at the end, the interface width (3.5.1) at t = 2, the
+relative drift of the total energy, and the wall time on this machine (2 cores, OpenMP).
 
 ![density maps](../img/khi_maps.png)
 
