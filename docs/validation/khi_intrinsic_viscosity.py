@@ -3,10 +3,10 @@ in section 3.6: the Beck et al. (2015) set-up without perturbation (inputs/khi/b
 at the thesis' spacing, in a slab 8 kpc wide in x, since the unperturbed flow depends on y
 alone, and 128 kpc high with layers 64 kpc thick, since the interfaces diffuse over less than
 10 kpc by t = 4), the erf fit of eq. 3.5 to the mean v_x of 127 bins of the upper half at
-t = 1, 2, 3, 4, averaged. Configurations: the thesis' SPH of chapter 3 (Wendland C6, constant conductivity,
-Cullen-Dehnen switch, wake-up) at 150 and 295 neighbours and MFM with the cubic spline at 32
-(28 minutes on 2 cores). MFM with Wendland C6 at 295 costs about an hour more here and
-is left to a larger machine (add it to CONFIGS).
+t = 1, 2, 3, 4, averaged. Configurations: the thesis' SPH of chapter 3 (Wendland C6, constant
+conductivity, Cullen-Dehnen switch, wake-up) at 150 and 295 neighbours and MFM with the cubic
+spline at 32 (28 minutes on 2 cores). MFM with Wendland C6 at 295 costs about an hour more
+here and is left to a larger machine (add it to CONFIGS).
 
 Usage: khi_intrinsic_viscosity.py BUILD_BIN_DIR INPUTS_DIR RUNS_DIR DOCS_DIR [--reuse]; writes
 DOCS_DIR/validation/khi_intrinsic_viscosity.md (a table that docs/validation/khi.md includes)."""
