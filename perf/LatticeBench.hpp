@@ -12,7 +12,6 @@
 
 #include <memory>
 #include <random>
-#include <type_traits>
 
 namespace billow::bench {
 
@@ -62,17 +61,9 @@ struct LatticeScene {
     Index n() const { return driver->particles().nLocal(); }
     //! Stored pairs of the neighbour list.
     double pairs() const { return static_cast<double>(driver->neighbors().pairs()); }
-    //! Particle fields (locals and ghosts) and the neighbour list, per local particle.
-    double bytesPerParticle() const {
-        double bytes = 0.0;
-        auto& p = driver->particles();
-        p.forEachView([&](const auto& view, FieldMask) {
-            bytes += view.span() * sizeof(typename std::decay_t<decltype(view)>::value_type);
-        });
-        bytes += driver->neighbors().neighbors.span() * sizeof(Index);
-        bytes += driver->neighbors().offsets.span() * sizeof(std::size_t);
-        return bytes / n();
-    }
+    //! Particle fields (locals and ghosts), the neighbour list and the search bookkeeping,
+    //! per local particle (HydroDriver::residentBytes).
+    double bytesPerParticle() const { return double(driver->residentBytes()) / n(); }
 };
 
 //! The cached scene of scheme `Scheme` (one at a time: the benchmarks run in order).

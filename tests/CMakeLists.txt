@@ -2,11 +2,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(billow_test_main STATIC support/KokkosMain.cpp support/SceneRun.cpp
-            support/ShockTubeErrors.cpp)
-target_compile_definitions(billow_test_main PRIVATE BILLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(billow_test_main PUBLIC billow::core GTest::gtest billow_warnings)
-target_include_directories(billow_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The validation harness (runs decks in-process, errors against exact references), shared by
+# the tests and the accuracy-cost report (perf/Pareto.cpp).
+add_library(billow_validation_support STATIC support/SceneRun.cpp support/ShockTubeErrors.cpp
+            support/SceneErrors.cpp)
+target_compile_definitions(billow_validation_support PRIVATE
+                           BILLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(billow_validation_support PUBLIC billow::core billow_warnings)
+target_include_directories(billow_validation_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_library(billow_test_main STATIC support/KokkosMain.cpp)
+target_link_libraries(billow_test_main PUBLIC billow_validation_support GTest::gtest)
 
 # One executable per test directory keeps link time down; each TEST is its own ctest entry.
 add_executable(billow_unit_tests

@@ -49,39 +49,47 @@ struct SmoothingKernel {
     }
 
     //! Kernel value W(r, h); zero for r >= 2h.
-    BILLOW_FUNCTION static double W(double r, double h) {
-        const double inv_H = 1.0 / (support * h);
+    BILLOW_FUNCTION static double W(double r, double h) { return WAt(r, inverseSupport(h)); }
+
+    //! W at r for inv_H = 1 / (2h) (inverseSupport), without a division.
+    BILLOW_FUNCTION static double WAt(double r, double inv_H) {
         const double u = r * inv_H;
         return u < 1.0 ? norm * inversePower(inv_H) * Def::template w<Dim>(u) : 0.0;
     }
 
     //! Radial derivative dW/dr at (r, h).
-    BILLOW_FUNCTION static double dWdr(double r, double h) {
-        const double inv_H = 1.0 / (support * h);
+    BILLOW_FUNCTION static double dWdr(double r, double h) { return dWdrAt(r, inverseSupport(h)); }
+
+    //! dW/dr at r for inv_H = 1 / (2h) (inverseSupport): the pair loops' form, which takes the
+    //! division out of the loop over neighbours (divisions dominate a pair's cost).
+    BILLOW_FUNCTION static double dWdrAt(double r, double inv_H) {
         const double u = r * inv_H;
         return u < 1.0 ? norm * inversePower(inv_H) * inv_H * Def::template dw<Dim>(u) : 0.0;
     }
 
     //! Derivative with respect to the smoothing length, dW/dh = -(d W + r dW/dr) / h.
     BILLOW_FUNCTION static double dWdh(double r, double h) {
-        const double inv_H = 1.0 / (support * h);
-        const double u = r * inv_H;
-        if (u >= 1.0)
-            return 0.0;
-        return -norm * inversePower(inv_H) *
-               (Dim * Def::template w<Dim>(u) + u * Def::template dw<Dim>(u)) / h;
+        return valuesAt(r, inverseSupport(h)).dWdh;
     }
 
-    //! W, dW/dr and dW/dh at (r, h) from one evaluation of the shape (the pair loops' form).
+    //! 1 / H = 1 / (2h), the per-particle factor of valuesAt and dWdrAt.
+    BILLOW_FUNCTION static double inverseSupport(double h) { return 1.0 / (support * h); }
+
+    //! W, dW/dr and dW/dh at (r, h) from one evaluation of the shape.
     BILLOW_FUNCTION static KernelValues values(double r, double h) {
-        const double inv_H = 1.0 / (support * h);
+        return valuesAt(r, inverseSupport(h));
+    }
+
+    //! W, dW/dr and dW/dh at r for inv_H = 1 / (2h): the pair loops' form (no division;
+    //! dW/dh = -(d W + u dw/du C_d / H^d) / h with 1 / h = support / H).
+    BILLOW_FUNCTION static KernelValues valuesAt(double r, double inv_H) {
         const double u = r * inv_H;
         if (u >= 1.0)
             return {0.0, 0.0, 0.0};
         const double c = norm * inversePower(inv_H);
         const double w = Def::template w<Dim>(u);
         const double dw = Def::template dw<Dim>(u);
-        return {c * w, c * inv_H * dw, -c * (Dim * w + u * dw) / h};
+        return {c * w, c * inv_H * dw, -c * (Dim * w + u * dw) * (support * inv_H)};
     }
 
     //! Smoothing length whose support sphere holds `n_ngb` particles at number density `n`:

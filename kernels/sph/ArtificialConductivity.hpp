@@ -8,16 +8,18 @@
 
 namespace billow::kernels {
 
-//! v_sig,c = sqrt(|P_i - P_j| / rho_ij) (eq. 2.7).
-BILLOW_FUNCTION double conductionSignalVelocity(double P_i, double P_j, double rho_ij) {
-    return math::sqrt(math::abs(P_i - P_j) / rho_ij);
+//! v_sig,c = sqrt(|P_i - P_j| / rho_ij) (eq. 2.7), from 1 / rho_ij (the pair loop's shared
+//! reciprocal).
+BILLOW_FUNCTION double conductionSignalVelocity(double P_i, double P_j, double inv_rho_ij) {
+    return math::sqrt(math::abs(P_i - P_j) * inv_rho_ij);
 }
 
 //! Pair contribution to du_i/dt: m_j / rho_ij alpha_c,ij v_sig,c (u_i - u_j) Fbar_ij (eq. 2.6,
 //! with Fbar < 0 the radial kernel derivative, so heat flows from the hotter particle).
-BILLOW_FUNCTION double conductionRate(double m_j, double rho_ij, double alpha_c_ij, double v_sig_c,
-                                      double u_i, double u_j, double F_bar) {
-    return m_j / rho_ij * alpha_c_ij * v_sig_c * (u_i - u_j) * F_bar;
+//! Takes 1 / rho_ij, like conductionSignalVelocity.
+BILLOW_FUNCTION double conductionRate(double m_j, double inv_rho_ij, double alpha_c_ij,
+                                      double v_sig_c, double u_i, double u_j, double F_bar) {
+    return m_j * inv_rho_ij * alpha_c_ij * v_sig_c * (u_i - u_j) * F_bar;
 }
 
 //! alpha_c,i = H_i / 2 |grad u|_i / u_i (H the support radius, Gadget's h) clamped to [alpha_min,

@@ -18,10 +18,11 @@ BILLOW_FUNCTION double signalVelocity(double c_i, double c_j, double w_ij, doubl
 //! Pi_ij >= 0 of the viscous acceleration a_i = -sum_j m_j Pi_ij Fbar_ij r_hat and heating
 //! du_i/dt = 1/2 sum_j m_j Pi_ij Fbar_ij w_ij (eq. 2.11-2.12 written in Monaghan's projected form,
 //! so that the pair's work is returned to the gas exactly): Pi_ij = -alpha_ij f_ij v_sig w_ij /
-//! (2 rho_ij) for approaching pairs (w_ij < 0), else 0. alpha_ij, f_ij, rho_ij are pair means.
+//! (2 rho_ij) for approaching pairs (w_ij < 0), else 0. alpha_ij, f_ij, rho_ij are pair means;
+//! the pair loop passes 1 / rho_ij, which it shares with the conduction term.
 BILLOW_FUNCTION double viscousPi(double alpha_ij, double f_ij, double v_sig, double w_ij,
-                                 double rho_ij) {
-    return w_ij < 0.0 ? -0.5 * alpha_ij * f_ij * v_sig * w_ij / rho_ij : 0.0;
+                                 double inv_rho_ij) {
+    return w_ij < 0.0 ? -0.5 * alpha_ij * f_ij * v_sig * w_ij * inv_rho_ij : 0.0;
 }
 
 //! Balsara (1995) limiter f_i = |div v| / (|div v| + |curl v| + 1e-4 c_i / h_i) (eq. 2.14).

@@ -51,11 +51,13 @@ struct SphDensityPass {
         double u_i;         //!< u_i (conduction only)
         double c_i;         //!< c_i
         double v_sig;       //!< max_j (c_i + c_j) / 2 - min(0, w_ij): the switch's signal speed
+        double inv_H;       //!< 1 / (2 h_i)
     };
 
     //! Self contribution at r = 0.
     KOKKOS_INLINE_FUNCTION void begin(int i, Accumulator& a) const {
-        const auto k = Kernel::values(0.0, h(i));
+        a.inv_H = Kernel::inverseSupport(h(i));
+        const auto k = Kernel::valuesAt(0.0, a.inv_H);
         a.n = k.W;
         a.dn_dh = k.dWdh;
         a.rho = m(i) * k.W;
@@ -73,10 +75,13 @@ struct SphDensityPass {
         a.v_sig = a.c_i;
     }
 
-    //! Adds particle j; W vanishes beyond the support, so list padding is harmless.
+    //! Adds particle j. Every term carries W, dW/dr or dW/dh, which vanish beyond i's support,
+    //! so the list's padding beyond it returns at once.
     KOKKOS_INLINE_FUNCTION void interact(int i, int j, const PairGeometry<Dim>& pair,
                                          Accumulator& a) const {
-        const auto k = Kernel::values(pair.r, h(i));
+        if (pair.r * a.inv_H >= 1.0)
+            return;
+        const auto k = Kernel::valuesAt(pair.r, a.inv_H);
         const double m_j = m(j);
         a.n += k.W;
         a.dn_dh += k.dWdh;
@@ -84,8 +89,9 @@ struct SphDensityPass {
         a.drho_dh += m_j * k.dWdh;
         a.R += (div_previous(j) < 0.0 ? -m_j : m_j) * k.W;
         if (pair.r > 0.0) {
-            // grad_i W_ij = dW/dr r_ij / r with r_ij = x_i - x_j.
-            const double F = k.dWdr / pair.r;
+            // grad_i W_ij = dW/dr r_ij / r with r_ij = x_i - x_j; one division per pair.
+            const double inv_r = 1.0 / pair.r;
+            const double F = k.dWdr * inv_r;
             double dv[Dim];
             double dv_dot = 0.0;
             for (int d = 0; d < Dim; ++d) {
@@ -95,7 +101,7 @@ struct SphDensityPass {
             a.div += m_j * F * dv_dot;
             // Cullen & Dehnen's signal speed, over j inside i's support; w_ij = -dv.dx / r.
             if (k.W > 0.0) {
-                const double w = -dv_dot / pair.r;
+                const double w = -dv_dot * inv_r;
                 const double vs = 0.5 * (a.c_i + c(j)) - (w < 0.0 ? w : 0.0);
                 a.v_sig = vs > a.v_sig ? vs : a.v_sig;
             }

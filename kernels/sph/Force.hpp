@@ -49,6 +49,7 @@ struct SphForcePass {
         int min_step;   //!< shortest current step among the neighbours
         double vi[Dim]; //!< v_i
         double h_i, rho_i, c_i, alpha_i, f_i, P_term_i, P_i, u_i, alpha_c_i; //!< i's state
+        double inv_H_i;                                                      //!< 1 / (2 h_i)
         double S_term_i[Dim][Dim]; //!< viscosity only: S_i / rho_i^2 (eq. 4.24-4.25)
         double heating;            //!< viscosity only: S_i : G_i / rho_i (eq. 4.32)
         double eta_i;              //!< viscosity only: eta_i
@@ -59,6 +60,17 @@ struct SphForcePass {
                                            double (&S)[Dim][Dim]) const {
         return particleStress<Dim>(params.viscosity, grad_v, k,
                                    params.eos.energyFromPressure(rho(k), P(k)), G, S);
+    }
+
+    //! 1 / H_k = 1 / (2 h_k) and the pressure term P_k / (Omega_k rho_k^2) of eq. 1.63 from one
+    //! division: divisions dominate a pair's cost. i and j get theirs from this one function,
+    //! so the two evaluations of a pair use the same bits and its forces stay exact negatives.
+    KOKKOS_INLINE_FUNCTION void pairFactors(int k, double& inv_H, double& P_term) const {
+        const double H = Kernel::support * h(k);
+        const double q = omega(k) * rho(k) * rho(k);
+        const double inv = 1.0 / (H * q);
+        inv_H = q * inv;
+        P_term = P(k) * H * inv;
     }
 
     //! Loads i's state into registers.
@@ -77,7 +89,7 @@ struct SphForcePass {
         a.alpha_i = alpha(i);
         a.f_i = balsara(i);
         a.P_i = P(i);
-        a.P_term_i = a.P_i / (omega(i) * a.rho_i * a.rho_i);
+        pairFactors(i, a.inv_H_i, a.P_term_i);
         a.u_i = Conduction ? u(i) : 0.0;
         a.alpha_c_i = Conduction ? alpha_c(i) : 0.0;
         if constexpr (Viscosity) {
@@ -97,11 +109,13 @@ struct SphForcePass {
         (void)i;
         if (!(pair.r > 0.0))
             return;
-        const double h_j = h(j);
-        const double F_i = Kernel::dWdr(pair.r, a.h_i);
-        const double F_j = Kernel::dWdr(pair.r, h_j);
-        if (F_i == 0.0 && F_j == 0.0) // outside both supports: list padding
+        // Outside both supports (the list's padding): leave before any division.
+        if (pair.r * a.inv_H_i >= 1.0 && pair.r >= Kernel::support * h(j))
             return;
+        double inv_H_j, P_term_j;
+        pairFactors(j, inv_H_j, P_term_j);
+        const double F_i = Kernel::dWdrAt(pair.r, a.inv_H_i);
+        const double F_j = Kernel::dWdrAt(pair.r, inv_H_j);
         const double m_j = m(j);
         const double rho_j = rho(j);
         const double inv_r = 1.0 / pair.r;
@@ -111,7 +125,6 @@ struct SphForcePass {
         w *= inv_r;
 
         // Pressure force with grad-h terms (eq. 1.63), written as a scalar along r_hat.
-        const double P_term_j = P(j) / (omega(j) * rho_j * rho_j);
         double radial = -m_j * (a.P_term_i * F_i + P_term_j * F_j);
         a.du_pdv += m_j * w * F_i;
 
@@ -119,18 +132,18 @@ struct SphForcePass {
         const double c_j = c(j);
         const double v_sig = signalVelocity(a.c_i, c_j, w, params.beta);
         a.v_sig = v_sig > a.v_sig ? v_sig : a.v_sig;
-        const double rho_ij = 0.5 * (a.rho_i + rho_j);
+        const double inv_rho_ij = 2.0 / (a.rho_i + rho_j);
         const double F_bar = 0.5 * (F_i + F_j);
-        const double Pi =
-            viscousPi(0.5 * (a.alpha_i + alpha(j)), 0.5 * (a.f_i + balsara(j)), v_sig, w, rho_ij);
+        const double Pi = viscousPi(0.5 * (a.alpha_i + alpha(j)), 0.5 * (a.f_i + balsara(j)), v_sig,
+                                    w, inv_rho_ij);
         radial -= m_j * Pi * F_bar;
         a.du_diss += 0.5 * m_j * Pi * F_bar * w;
 
         // Artificial conductivity (eq. 2.6-2.7).
         if constexpr (Conduction) {
-            const double v_c = conductionSignalVelocity(a.P_i, P(j), rho_ij);
-            a.du_diss += conductionRate(m_j, rho_ij, 0.5 * (a.alpha_c_i + alpha_c(j)), v_c, a.u_i,
-                                        u(j), F_bar);
+            const double v_c = conductionSignalVelocity(a.P_i, P(j), inv_rho_ij);
+            a.du_diss += conductionRate(m_j, inv_rho_ij, 0.5 * (a.alpha_c_i + alpha_c(j)), v_c,
+                                        a.u_i, u(j), F_bar);
         }
 
         for (int d = 0; d < Dim; ++d)

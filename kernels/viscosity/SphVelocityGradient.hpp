@@ -26,7 +26,7 @@ struct SphVelocityGradientPass {
     struct Accumulator {
         double G[Dim][Dim]; //!< sum m_j (v_j - v_i)_a (grad W)_b
         double vi[Dim];     //!< v_i
-        double h_i;         //!< h_i
+        double inv_H_i;     //!< 1 / (2 h_i)
     };
 
     //! Loads i's state.
@@ -36,7 +36,7 @@ struct SphVelocityGradientPass {
             for (int e = 0; e < Dim; ++e)
                 a.G[d][e] = 0.0;
         }
-        a.h_i = h(i);
+        a.inv_H_i = Kernel::inverseSupport(h(i));
     }
 
     //! Adds particle j; dW/dr vanishes beyond i's support, so list padding is harmless.
@@ -46,9 +46,9 @@ struct SphVelocityGradientPass {
         if (!(pair.r > 0.0))
             return;
         // grad_i W_ij = dW/dr (x_i - x_j) / r.
-        const double F = m(j) * Kernel::dWdr(pair.r, a.h_i) / pair.r;
-        if (F == 0.0)
+        if (pair.r * a.inv_H_i >= 1.0) // beyond i's support: the list's padding
             return;
+        const double F = m(j) * Kernel::dWdrAt(pair.r, a.inv_H_i) / pair.r;
         for (int d = 0; d < Dim; ++d) {
             const double dv = v(j, d) - a.vi[d];
             for (int e = 0; e < Dim; ++e)

@@ -8,6 +8,7 @@
 #include "app/BuildInfo.hpp"
 #include "app/Registry.hpp"
 #include "app/SimulationBase.hpp"
+#include "core/ProcessMemory.hpp"
 #include "core/Reduce.hpp"
 #include "hydro/HydroDriver.hpp"
 #include "integrate/KickDriftKick.hpp"
@@ -188,6 +189,9 @@ int Simulation<Scheme>::run() {
     double t = tp.begin;
     long step = 0;
     double last_dt = 0.0;
+    // The step loop's own cost, without start-up and outputs: the rate perf/swift compares.
+    double step_seconds = 0.0;
+    double updates = 0.0;
     io::Progress progress(op.progress, tp.begin, tp.end);
     const double eps = 1e-12 * std::max(1.0, std::abs(tp.end));
     // Segments end at outputs; all particles are synchronised there.
@@ -200,7 +204,11 @@ int Simulation<Scheme>::run() {
         writeSnapshot(t);
         writeDiagnostics();
         while (t < tp.end - eps && (tp.max_steps == 0 || step < tp.max_steps)) {
+            Kokkos::Timer timer;
             const bool synchronised = _integrator.step();
+            ExecSpace().fence();
+            step_seconds += timer.seconds();
+            updates += _integrator.report().active;
             last_dt = _integrator.time() - t;
             t = _integrator.time();
             ++step;
@@ -230,6 +238,12 @@ int Simulation<Scheme>::run() {
         std::printf("billow: %s\n", check.c_str());
     std::printf("billow: %ld steps to t = %g; %d snapshots, diagnostics.csv and run.yaml in %s\n",
                 step, t, _snapshot_index, fs::absolute(op.directory).string().c_str());
+    const double n = static_cast<double>(_driver.particles().nLocal());
+    std::printf("billow: timing: %.6g s in %ld steps, %.6g particle updates, %.6g updates/s on "
+                "%d threads; memory: %.0f bytes/particle resident in particle fields and lists, "
+                "peak RSS %.0f bytes/particle\n",
+                step_seconds, step, updates, step_seconds > 0.0 ? updates / step_seconds : 0.0,
+                ExecSpace().concurrency(), _driver.residentBytes() / n, peakResidentBytes() / n);
     return 0;
 }
 

@@ -169,6 +169,23 @@ double HydroDriver<Dim>::searchWidth() const {
     return searchFactor() * h_max;
 }
 
+namespace {
+template <class View>
+std::size_t bytesOf(const View& view) {
+    return view.span() * sizeof(typename View::value_type);
+}
+} // namespace
+
+template <int Dim>
+std::size_t HydroDriver<Dim>::residentBytes() const {
+    const auto& p = _particles;
+    std::size_t bytes = bytesOf(p.x) + bytesOf(p.v) + bytesOf(p.m) + bytesOf(p.h) + bytesOf(p.id);
+    p.forEachOptionalView([&](const auto& view, Field) { bytes += bytesOf(view); });
+    bytes += bytesOf(_neighbors.neighbors) + bytesOf(_neighbors.offsets);
+    bytes += bytesOf(_radius) + bytesOf(_x_built) + bytesOf(_halo.source) + bytesOf(_halo.image);
+    return bytes;
+}
+
 template <int Dim>
 void HydroDriver<Dim>::updateGhosts(FieldMask fields) {
     billow::updateGhosts(_particles, _box, _halo, fields);

@@ -90,6 +90,9 @@ public:
     Totals totals() const;
     //! Copies locals to the host in the snapshot layout, with the allocated scalar fields.
     io::ParticleData toHost(double time) const;
+    //! Bytes this driver keeps allocated: every particle field (locals and ghosts), the
+    //! neighbour list and the search bookkeeping (radii, positions at the last build).
+    std::size_t residentBytes() const;
 
 private:
     // Search radius per unit h: the support 2h widened by the skin.

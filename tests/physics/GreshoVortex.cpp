@@ -2,8 +2,7 @@
 //! pressure-supported vortex, so L1(v_phi - v_exact) at t = 1 is pure numerical error. It must
 //! fall with resolution for Wendland C6 at a high neighbour number, and beat the cubic spline at
 //! its usual neighbour number at equal resolution; MFM's must fall at a steeper slope.
-#include "scenes/Gresho.hpp"
-#include "support/SceneRun.hpp"
+#include "support/SceneErrors.hpp"
 #include "support/Validation.hpp"
 
 #include <gtest/gtest.h>
@@ -17,22 +16,6 @@ namespace {
 
 using namespace billow;
 using namespace billow::test;
-
-// Volume-weighted L1 of v_phi about the box centre (0.5, 0.5).
-double greshoL1(const SnapshotData& s) {
-    const auto& m = s["Masses"];
-    const auto& rho = s["Density"];
-    double err = 0.0, volume = 0.0;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        const double x = s.x[3 * i] - 0.5, y = s.x[3 * i + 1] - 0.5;
-        const double r = std::sqrt(x * x + y * y);
-        const double v_phi = r > 0.0 ? (-y * s.v[3 * i] + x * s.v[3 * i + 1]) / r : 0.0;
-        const double V = m[i] / rho[i];
-        err += V * std::abs(v_phi - scenes::greshoVelocity(r));
-        volume += V;
-    }
-    return err / volume;
-}
 
 std::string spacing(double dx) {
     char s[64];

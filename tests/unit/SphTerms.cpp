@@ -22,7 +22,7 @@ TEST(SphTerms, ViscosityActsOnlyBetweenApproachingParticles) {
     EXPECT_DOUBLE_EQ(signalVelocity(1.0, 2.0, 0.5, 3.0), 3.0);
     EXPECT_DOUBLE_EQ(viscousPi(1.0, 1.0, 4.5, 0.5, 1.0), 0.0);
     // Pi = -alpha f v_sig w / (2 rho) > 0 for approaching pairs, symmetric in i and j.
-    EXPECT_DOUBLE_EQ(viscousPi(0.8, 0.5, 4.5, -0.5, 2.0), 0.8 * 0.5 * 4.5 * 0.5 / 4.0);
+    EXPECT_DOUBLE_EQ(viscousPi(0.8, 0.5, 4.5, -0.5, 1.0 / 2.0), 0.8 * 0.5 * 4.5 * 0.5 / 4.0);
 }
 
 TEST(SphTerms, BalsaraSwitchSeparatesCompressionFromShear) {
@@ -53,10 +53,11 @@ TEST(SphTerms, CullenDehnenRisesAtOnceAndDecaysExponentially) {
 
 TEST(SphTerms, ConductionFlowsFromHotToColdAndConservesEnergy) {
     const double F_bar = -3.0; // radial kernel derivative, negative inside the support
-    const double m_i = 2.0, m_j = 0.5, rho_ij = 1.5, v_c = conductionSignalVelocity(1.2, 1.0, 1.5);
+    const double m_i = 2.0, m_j = 0.5, rho_ij = 1.5;
+    const double v_c = conductionSignalVelocity(1.2, 1.0, 1.0 / rho_ij);
     EXPECT_NEAR(v_c, std::sqrt(0.2 / 1.5), 1e-15);
-    const double du_i = conductionRate(m_j, rho_ij, 1.0, v_c, 3.0, 1.0, F_bar);
-    const double du_j = conductionRate(m_i, rho_ij, 1.0, v_c, 1.0, 3.0, F_bar);
+    const double du_i = conductionRate(m_j, 1.0 / rho_ij, 1.0, v_c, 3.0, 1.0, F_bar);
+    const double du_j = conductionRate(m_i, 1.0 / rho_ij, 1.0, v_c, 1.0, 3.0, F_bar);
     EXPECT_LT(du_i, 0.0); // the hotter particle cools
     EXPECT_GT(du_j, 0.0);
     EXPECT_NEAR(m_i * du_i + m_j * du_j, 0.0, 1e-15); // eq. 2.6 is pairwise antisymmetric
