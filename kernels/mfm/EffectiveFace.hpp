@@ -14,13 +14,13 @@ BILLOW_FUNCTION double faceFraction(double h_i, double h_j) {
     return h_i / (h_i + h_j);
 }
 
-//! A_ij of eq. 1.86 from dx_ij = x_j - x_i, with psi_j(x_i) = W(r, h_i) / omega_i and
-//! V_i = 1 / omega_i, so each side weighs W / omega^2.
+//! A_ij of eq. 1.86 from dx_ij = x_j - x_i, with psi_j(x_i) = W(r, h_i) V_i and the volume
+//! V_i = 1 / omega_i = m_i / rho_i, so each side weighs W V^2 (no division in the pair loop).
 template <int Dim>
-BILLOW_FUNCTION void faceArea(const SmallMatrix<Dim>& B_i, double W_i, double omega_i,
-                              const SmallMatrix<Dim>& B_j, double W_j, double omega_j,
+BILLOW_FUNCTION void faceArea(const SmallMatrix<Dim>& B_i, double W_i, double V_i,
+                              const SmallMatrix<Dim>& B_j, double W_j, double V_j,
                               const double (&dx_ij)[Dim], double (&A)[Dim]) {
-    const double w_i = W_i / (omega_i * omega_i), w_j = W_j / (omega_j * omega_j);
+    const double w_i = W_i * (V_i * V_i), w_j = W_j * (V_j * V_j);
     for (int r = 0; r < Dim; ++r) {
         double s = 0.0;
         for (int c = 0; c < Dim; ++c)

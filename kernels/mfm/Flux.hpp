@@ -115,13 +115,14 @@ struct MfmFace {
     KOKKOS_INLINE_FUNCTION bool faceFlux(int a, int b, const double (&dx_ab)[Dim], double W_a,
                                          double W_b, double (&F_p)[Dim], double& F_E) const {
         double A[Dim];
-        faceArea(matrixOf(a), W_a, rho(a) / m(a), matrixOf(b), W_b, rho(b) / m(b), dx_ab, A);
+        faceArea(matrixOf(a), W_a, m(a) / rho(a), matrixOf(b), W_b, m(b) / rho(b), dx_ab, A);
         double A2 = 0.0;
         for (int d = 0; d < Dim; ++d)
             A2 += A[d] * A[d];
         if (!(A2 > 0.0))
             return false;
         const double A_norm = math::sqrt(A2);
+        const double inv_A = 1.0 / A_norm; // one division for the three components of n
         const double f = faceFraction(h(a), h(b));
         double s_a[Dim], s_b[Dim];
         for (int d = 0; d < Dim; ++d) {
@@ -140,7 +141,7 @@ struct MfmFace {
         double u_L = 0.0, u_R = 0.0, v_face_A = 0.0;
         for (int d = 0; d < Dim; ++d) {
             const double v_face = v(a, d) + f * (v(b, d) - v(a, d));
-            const double n_d = A[d] / A_norm;
+            const double n_d = A[d] * inv_A;
             u_L += (L.v[d] - v_face) * n_d;
             u_R += (R.v[d] - v_face) * n_d;
             v_face_A += v_face * A[d];

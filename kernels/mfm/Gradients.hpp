@@ -71,11 +71,13 @@ struct MfmVolumePass {
         double n;           //!< omega_i = sum W(h_i)
         double dn_dh;       //!< sum dW/dh
         double E[Dim][Dim]; //!< sum (x_j - x_i)(x_j - x_i)^T W(h_i)
+        double inv_H;       //!< 1 / (2 h_i)
     };
 
     //! Self contribution at r = 0.
     KOKKOS_INLINE_FUNCTION void begin(int i, Accumulator& a) const {
-        const auto k = Kernel::values(0.0, h(i));
+        a.inv_H = Kernel::inverseSupport(h(i));
+        const auto k = Kernel::valuesAt(0.0, a.inv_H);
         a.n = k.W;
         a.dn_dh = k.dWdh;
         for (int r = 0; r < Dim; ++r)
@@ -83,11 +85,14 @@ struct MfmVolumePass {
                 a.E[r][c] = 0.0;
     }
 
-    //! Adds particle j; W vanishes beyond the support, so list padding is harmless.
+    //! Adds particle j; W and dW/dh vanish beyond the support, so the list's padding returns.
     KOKKOS_INLINE_FUNCTION void interact(int i, int j, const PairGeometry<Dim>& pair,
                                          Accumulator& a) const {
+        (void)i;
         (void)j;
-        const auto k = Kernel::values(pair.r, h(i));
+        if (pair.r * a.inv_H >= 1.0)
+            return;
+        const auto k = Kernel::valuesAt(pair.r, a.inv_H);
         a.n += k.W;
         a.dn_dh += k.dWdh;
         for (int r = 0; r < Dim; ++r)
@@ -134,14 +139,14 @@ struct MfmGradientPass {
     //! Per-particle sums of (f_j - f_i)(x_j - x_i) W(h_i), held in registers.
     struct Accumulator {
         double s_rho[Dim], s_P[Dim], s_v[Dim][Dim]; //!< sums
-        double rho_i, P_i, v_i[Dim], h_i;           //!< i's state
+        double rho_i, P_i, v_i[Dim], inv_H_i;       //!< i's state (inv_H_i = 1 / (2 h_i))
     };
 
     //! Loads i's state.
     KOKKOS_INLINE_FUNCTION void begin(int i, Accumulator& a) const {
         a.rho_i = rho(i);
         a.P_i = P(i);
-        a.h_i = h(i);
+        a.inv_H_i = Kernel::inverseSupport(h(i));
         for (int d = 0; d < Dim; ++d) {
             a.v_i[d] = v(i, d);
             a.s_rho[d] = 0.0;
@@ -155,7 +160,7 @@ struct MfmGradientPass {
     KOKKOS_INLINE_FUNCTION void interact(int i, int j, const PairGeometry<Dim>& pair,
                                          Accumulator& a) const {
         (void)i;
-        const double W = Kernel::W(pair.r, a.h_i);
+        const double W = Kernel::WAt(pair.r, a.inv_H_i);
         if (W == 0.0)
             return;
         const double d_rho = (rho(j) - a.rho_i) * W, d_P = (P(j) - a.P_i) * W;
