@@ -32,6 +32,7 @@ struct Configuration {
     std::string name;                   //!< label in the CSV and plots
     std::vector<std::string> overrides; //!< hydro, viscosity, conductivity and mfm keys
     double neighbours_3d;               //!< neighbours inside the support radius in 3D
+    bool in_quick = false;              //!< part of the --quick subset
 };
 
 //! The neighbour number with the support radius (in spacings) of `n3d` in 3D:
@@ -54,13 +55,13 @@ std::vector<Configuration> configurations() {
                                         "mfm.riemann=hllc", "mfm.limiter=" + limiter};
     };
     return {
-        {"SPH WC6 295 (thesis)", thesis_sph, 295.0},
+        {"SPH WC6 295 (thesis)", thesis_sph, 295.0, true},
         {"SPH WC6 64", thesis_sph, 64.0},
         {"SPH cubic 64 (Gadget-2)",
          {"hydro.scheme=sph", "hydro.kernel=cubic_spline", "viscosity.mode=constant",
           "conductivity.mode=off"},
          64.0},
-        {"MFM cubic 32 Springel", mfm("springel"), 32.0},
+        {"MFM cubic 32 Springel", mfm("springel"), 32.0, true},
         {"MFM cubic 32 GIZMO", mfm("gizmo"), 32.0},
     };
 }
@@ -71,13 +72,12 @@ struct Scene {
     std::string name;                             //!< CSV name (pareto_<name>.png)
     std::string deck;                             //!< under inputs/
     int dim;                                      //!< spatial dimension
+    bool in_quick;                                //!< part of the --quick subset (coarsest only)
     std::vector<double> spacings;                 //!< scene.initial_conditions.spacing values
     std::vector<std::string> overrides;           //!< applied to every run
     std::string error_name;                       //!< what `error` measures
     std::function<double(const SceneRun&)> error; //!< the error of one run
 };
-
-const kernels::riemann::Primitive1d kSodLeft{1.0, 0.0, 1.0}, kSodRight{0.125, 0.0, 0.1};
 
 std::vector<Scene> scenes() {
     const analysis::SedovSolution sedov(3, 5.0 / 3.0, 1.0, 1.0);
@@ -87,6 +87,7 @@ std::vector<Scene> scenes() {
         {"sod_1d",
          "sod/sod_1d.yaml",
          1,
+         true,
          {1.0 / 200, 1.0 / 400, 1.0 / 800, 1.0 / 1600},
          {"time.step_mode=global"},
          "L1(rho) against the exact Riemann solution",
@@ -94,6 +95,7 @@ std::vector<Scene> scenes() {
         {"sod_3d",
          "sod/sod_3d.yaml",
          3,
+         false,
          {1.0 / 24, 1.0 / 32, 1.0 / 40},
          {"time.step_mode=global"},
          "L1(rho) against the exact Riemann solution",
@@ -103,6 +105,7 @@ std::vector<Scene> scenes() {
         {"sedov_3d",
          "sedov/sedov_3d.yaml",
          3,
+         false,
          {1.0 / 24, 1.0 / 32, 1.0 / 40},
          {"time.step_mode=global"},
          "L1(rho) / rho_0 against the Sedov similarity solution",
@@ -110,6 +113,7 @@ std::vector<Scene> scenes() {
         {"gresho_2d",
          "gresho/gresho_2d.yaml",
          2,
+         true,
          {1.0 / 24, 1.0 / 32, 1.0 / 48, 1.0 / 64},
          {"time.step_mode=global"},
          "L1(v_phi) against the stationary vortex",
@@ -117,6 +121,7 @@ std::vector<Scene> scenes() {
         {"khi_ramp_2d",
          "khi/shear_ramp_2d.yaml",
          2,
+         false,
          {1.0 / 32, 1.0 / 64, 1.0 / 128},
          {},
          "|sigma - sigma_Rayleigh| / sigma_Rayleigh of the mode amplitude",
@@ -127,6 +132,7 @@ std::vector<Scene> scenes() {
         {"shear_layer_2d",
          "khi/shear_layer_2d.yaml",
          2,
+         false,
          {4.0, 2.0, 1.0},
          {},
          "|nu_fit - nu| / nu of the erf fit (thesis eq. 3.5)",
@@ -153,18 +159,14 @@ std::string tagOf(const std::string& name) {
 int sweep(bool quick, const std::string& only, const std::string& out) {
     std::ostringstream csv;
     csv << "scene,error_measure,configuration,spacing,particles,error,seconds\n";
-    auto all_configurations = configurations();
     for (auto scene : scenes()) {
-        if (!only.empty() && scene.name != only)
-            continue;
-        if (quick && scene.name != "sod_1d" && scene.name != "gresho_2d")
+        if ((!only.empty() && scene.name != only) || (quick && !scene.in_quick))
             continue;
         if (quick)
             scene.spacings.resize(1);
-        for (std::size_t c = 0; c < all_configurations.size(); ++c) {
-            if (quick && c != 0 && c != 3)
+        for (const auto& config : configurations()) {
+            if (quick && !config.in_quick)
                 continue;
-            const auto& config = all_configurations[c];
             for (const double dx : scene.spacings) {
                 auto overrides = scene.overrides;
                 overrides.insert(overrides.end(), config.overrides.begin(), config.overrides.end());

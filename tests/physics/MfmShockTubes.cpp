@@ -20,8 +20,6 @@ using namespace billow;
 using namespace billow::test;
 using kernels::riemann::Primitive1d;
 
-const Primitive1d kSodLeft{1.0, 0.0, 1.0}, kSodRight{0.125, 0.0, 0.1};
-
 // The mass of every particle, unchanged by MFM (its faces carry no mass).
 void expectMassesUnchanged(const SceneRun& run) {
     const double m0 = run.diagnostics.front().at("mass");

@@ -17,15 +17,13 @@ namespace {
 using namespace billow;
 using namespace billow::test;
 
-const kernels::riemann::Primitive1d kSodLeft{1.0, 0.0, 1.0}, kSodRight{0.125, 0.0, 0.1};
-
 TubeErrors sodErrors(const SnapshotData& s, double gamma, double x0) {
     return tubeErrors(s, kSodLeft, kSodRight, gamma, x0);
 }
 
 void checkSod(const std::string& deck, double gamma, const std::vector<double>& spacings,
               const std::vector<std::string>& extra, const std::string& tag) {
-    const analysis::ShockTube exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, gamma, 0.0);
+    const analysis::ShockTube exact(kSodLeft, kSodRight, gamma, 0.0);
     std::vector<double> l1_rho, l1_v, l1_P;
     for (std::size_t k = 0; k < spacings.size(); ++k) {
         auto overrides = extra;
@@ -78,7 +76,7 @@ TEST(SodShockTube, ThreeDimensionalPeriodicTubeMatchesExactSolution) {
 // to the time-integration error, since inactive neighbours receive their reaction later).
 TEST(SodShockTube, BlockStepsKeepThePlateauAndEnergy) {
     const auto run = runScene("sod/sod_1d.yaml", {}, "sod1d_block");
-    const analysis::ShockTube exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4, 0.0);
+    const analysis::ShockTube exact(kSodLeft, kSodRight, 1.4, 0.0);
     const auto e = sodErrors(run.final, 1.4, 1.0);
     EXPECT_NEAR(e.plateau_P, exact.star().p, 0.02 * exact.star().p);
     EXPECT_NEAR(e.plateau_v, exact.star().u, 0.02 * exact.star().u);

@@ -16,6 +16,9 @@ struct TubeErrors {
     double min_P = 0.0;                        //!< smallest particle pressure
 };
 
+//! Sod's (1978) left and right states (rho, v, P), shared by every Sod tube deck.
+inline const kernels::riemann::Primitive1d kSodLeft{1.0, 0.0, 1.0}, kSodRight{0.125, 0.0, 0.1};
+
 //! Errors of `s` against the Riemann problem (L, R) started at x0 (discontinuity along x).
 TubeErrors tubeErrors(const SnapshotData& s, const kernels::riemann::Primitive1d& L,
                       const kernels::riemann::Primitive1d& R, double gamma, double x0);
