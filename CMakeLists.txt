@@ -146,7 +146,11 @@ list(APPEND BILLOW_INSTANTIATIONS ${registry})
 # billow::core: memory, neighbours, halo, I/O, scenes, the driver (when, where, which pairs).
 add_library(billow_core STATIC
   src/core/ParticleSet.cpp
+  src/comm/Communicator.cpp
+  src/comm/Decomposition.cpp
+  src/comm/GatherParticles.cpp
   src/comm/Halo.cpp
+  src/comm/Migrate.cpp
   src/hydro/HydroDriver.cpp
   src/io/AtomicFile.cpp
   src/io/Deck.cpp
@@ -154,6 +158,7 @@ add_library(billow_core STATIC
   src/io/InitialConditions.cpp
   src/io/Params.cpp
   src/io/Progress.cpp
+  src/io/Restart.cpp
   src/io/Snapshot.cpp
   src/scenes/Generators.cpp
   src/scenes/Lattice.cpp
@@ -169,6 +174,7 @@ add_library(billow_core STATIC
   src/analysis/KhiAnalysis.cpp
   src/app/BuildInfo.cpp
   src/app/Factory.cpp
+  src/app/StopSignal.cpp
   src/app/Analyse.cpp
   ${BILLOW_INSTANTIATIONS})
 add_library(billow::core ALIAS billow_core)

@@ -62,3 +62,26 @@ add_executable(billow_kernel_table support/KernelTable.cpp)
 target_link_libraries(billow_kernel_table PRIVATE billow::kernels billow_warnings)
 add_executable(billow_exact_profiles support/ExactProfiles.cpp)
 target_link_libraries(billow_exact_profiles PRIVATE billow::core billow_warnings)
+
+# MPI: the same tests on 1-4 ranks (oversubscribed on small machines), one OpenMP thread each.
+find_program(BILLOW_MPIEXEC NAMES mpirun mpiexec)
+if(BILLOW_MPIEXEC)
+  set(BILLOW_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+      OMP_PROC_BIND=false)
+  add_executable(billow_mpi_tests mpi/MpiMain.cpp mpi/HaloNeighbours.cpp)
+  target_link_libraries(billow_mpi_tests PRIVATE billow_validation_support GTest::gtest)
+  foreach(ranks 1 2 3 4)
+    add_test(NAME mpi.halo.${ranks}
+             COMMAND ${BILLOW_MPIEXEC} -n ${ranks} --oversubscribe --bind-to none
+                     $<TARGET_FILE:billow_mpi_tests>)
+  endforeach()
+  add_test(NAME mpi.ranks
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/ranks.sh $<TARGET_FILE:billow>
+                   ${BILLOW_MPIEXEC})
+  add_test(NAME mpi.restart
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/restart.sh $<TARGET_FILE:billow>
+                   ${BILLOW_MPIEXEC})
+  set_tests_properties(mpi.halo.1 mpi.halo.2 mpi.halo.3 mpi.halo.4 mpi.ranks mpi.restart
+                       PROPERTIES
+                       LABELS mpi ENVIRONMENT "${BILLOW_MPI_ENV}" RUN_SERIAL TRUE)
+endif()

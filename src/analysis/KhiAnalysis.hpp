@@ -40,6 +40,13 @@ public:
     //! Diagnostics with `params` for a gas of adiabatic index `gamma`.
     KhiAnalysis(const io::AnalysisParams& params, double gamma);
 
+    //! The snapshot datasets a frame needs besides positions, velocities, masses and u.
+    static const std::vector<std::string>& snapshotDatasets() {
+        static const std::vector<std::string> names{"Density", "Pressure", "TimeStepLimit",
+                                                    "ViscousDiffusionTimeStep"};
+        return names;
+    }
+
     //! Adds a frame (the first one is the reference); `source` names it in errors.
     void add(const io::ParticleData& frame, const std::string& source);
     //! The rows so far.

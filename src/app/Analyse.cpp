@@ -37,10 +37,9 @@ int analyseRun(const std::string& directory, const std::vector<std::string>& ove
 
     analysis::KhiAnalysis khi(params, scene.gamma);
     for (const auto& path : snapshots)
-        khi.add(
-            io::readSnapshot(path.string(), scene.dimension,
-                             {"Density", "Pressure", "TimeStepLimit", "ViscousDiffusionTimeStep"}),
-            path.string());
+        khi.add(io::readSnapshot(path.string(), scene.dimension,
+                                 analysis::KhiAnalysis::snapshotDatasets()),
+                path.string());
     khi.write(directory);
     const auto s = khi.summary();
     std::printf("billow: analysed %zu snapshots in %s: d ln M/dt = %.6g and sigma(E_y) = %.6g "

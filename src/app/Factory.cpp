@@ -2,8 +2,11 @@
 #include "app/Factory.hpp"
 
 #include "app/Registry.hpp"
+#include "core/Fields.hpp"
 #include "core/Types.hpp"
 #include "io/InitialConditions.hpp"
+#include "io/InputError.hpp"
+#include "io/Restart.hpp"
 #include "scenes/Generators.hpp"
 
 #include <algorithm>
@@ -86,11 +89,11 @@ io::ParticleData loadInitialConditions(io::Deck& deck, io::RunConfig& config) {
     return ics;
 }
 
-PreparedRun prepareRun(io::Deck& deck) {
-    PreparedRun run;
-    run.config = io::RunConfig::read(deck);
-    const io::ParticleData ics = loadInitialConditions(deck, run.config);
-    const auto& c = run.config;
+namespace {
+
+// The compiled Simulation for `c`'s scheme, kernel and dimension, built from `ics`.
+std::unique_ptr<SimulationBase> makeSimulation(const io::RunConfig& c, const io::Deck& deck,
+                                               const io::ParticleData& ics) {
     // Options that change a pass' pair body select a compiled variant of the scheme.
     std::string variant = c.hydro.scheme;
     if (c.hydro.scheme == "sph" && c.conductivity.mode != "off")
@@ -101,14 +104,45 @@ PreparedRun prepareRun(io::Deck& deck) {
         variant += "+viscosity";
     for (const auto& entry : compiledSimulations())
         if (variant == entry.scheme && c.hydro.kernel == entry.kernel &&
-            c.scene.dimension == entry.dimension) {
-            run.sim = entry.make(c, deck, ics);
-            return run;
-        }
+            c.scene.dimension == entry.dimension)
+            return entry.make(c, deck, ics);
     throw InputError(deck.name() + ": this build of billow has no " + variant +
                      " scheme with kernel " + c.hydro.kernel + " in " +
                      std::to_string(c.scene.dimension) +
                      "D (CMake options BILLOW_KERNELS and BILLOW_DIMENSIONS choose what is built)");
+}
+
+} // namespace
+
+PreparedRun prepareRun(io::Deck& deck) {
+    PreparedRun run;
+    run.config = io::RunConfig::read(deck);
+    const io::ParticleData ics = loadInitialConditions(deck, run.config);
+    run.sim = makeSimulation(run.config, deck, ics);
+    return run;
+}
+
+PreparedRun prepareRestart(const std::string& path, const std::vector<std::string>& overrides) {
+    const io::RestartState state = io::readRestartState(path);
+    if (state.number(path, "FormatVersion") != 1.0)
+        throw InputError(path + ": restart format version " + state.values.at("FormatVersion") +
+                         "; this billow reads version 1");
+    io::Deck deck = io::Deck::fromString(state.deck_yaml, path + " (its deck)");
+    for (const auto& o : overrides)
+        deck.applyOverride(o);
+    PreparedRun run;
+    run.config = io::RunConfig::read(deck);
+    std::vector<std::string> fields;
+    for (int k = 0; k < kFieldCount; ++k)
+        fields.push_back(nameOf(static_cast<Field>(k)));
+    fields.push_back("ListPositions");
+    fields.push_back("ListSmoothingLength");
+    const io::ParticleData all = io::readSnapshot(path, run.config.scene.dimension, fields);
+    if (!std::is_sorted(all.ids.begin(), all.ids.end()))
+        throw InputError(path + ": ParticleIDs are not sorted; not a restart file billow wrote");
+    run.sim = makeSimulation(run.config, deck, all);
+    run.sim->restore(all, state, path);
+    return run;
 }
 
 } // namespace billow

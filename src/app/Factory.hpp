@@ -7,6 +7,8 @@
 #include "io/ParticleData.hpp"
 
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace billow {
 
@@ -19,6 +21,11 @@ struct PreparedRun {
 //! Reads the deck, loads or generates the initial conditions and builds the simulation.
 //! Throws InputError for anything wrong in the input; creates no file or directory.
 PreparedRun prepareRun(io::Deck& deck);
+
+//! Continues the run of restart file `path` (docs/restart.md): its own deck with `overrides`
+//! applied, its particles on any number of ranks, its time loop's state. Throws InputError
+//! for a missing, truncated or corrupted file.
+PreparedRun prepareRestart(const std::string& path, const std::vector<std::string>& overrides);
 
 //! Loads (file) or generates the initial conditions of `config` and reconciles the box.
 io::ParticleData loadInitialConditions(io::Deck& deck, io::RunConfig& config);

@@ -8,14 +8,18 @@
 #include "app/BuildInfo.hpp"
 #include "app/Registry.hpp"
 #include "app/SimulationBase.hpp"
+#include "app/StopSignal.hpp"
+#include "comm/GatherParticles.hpp"
 #include "core/ProcessMemory.hpp"
 #include "core/Reduce.hpp"
 #include "hydro/HydroDriver.hpp"
 #include "integrate/KickDriftKick.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/Deck.hpp"
+#include "io/InitialConditions.hpp"
 #include "io/Params.hpp"
 #include "io/Progress.hpp"
+#include "io/Restart.hpp"
 #include "io/Snapshot.hpp"
 
 #include <cmath>
@@ -37,7 +41,8 @@ public:
     Simulation(const io::RunConfig& config, const io::Deck& deck, const io::ParticleData& ics)
         : _config(config), _deck(deck), _scheme(config),
           _driver(makeBox(config, ics), makeParticles(config, _scheme.fields(), ics),
-                  config.hydro.search_skin, Scheme::criterion),
+                  config.hydro.search_skin, Scheme::criterion, Communicator::world(),
+                  config.parallel.imbalance),
           _integrator(_scheme, _driver, config.time) {
         checkSearchWidth();
         if (config.analysis.khi)
@@ -47,11 +52,15 @@ public:
     std::string describe() const override {
         std::ostringstream s;
         s << Scheme::name << " scheme, " << Scheme::KernelType::Definition::name << " kernel, "
-          << Dim << "D, " << _driver.particles().nLocal() << " particles";
+          << Dim << "D, " << _driver.nGlobal() << " particles";
+        if (_driver.comm().size() > 1)
+            s << " on " << _driver.comm().size() << " ranks";
         return s.str();
     }
 
     int run() override;
+    void restore(const io::ParticleData& all, const io::RestartState& state,
+                 const std::string& path) override;
 
 private:
     static Box<Dim> makeBox(const io::RunConfig& config, const io::ParticleData& ics) {
@@ -69,8 +78,9 @@ private:
             volume *= ics.box[d];
         const double h =
             Scheme::KernelType::hForNeighbours(config.hydro.neighbours, ics.size() / volume);
-        ParticleSet<Dim> p = particlesFromHost<Dim>(ics, fields, h);
-        return p;
+        // Each rank starts from a slice; the first list build moves particles to their owners.
+        const Communicator& comm = Communicator::world();
+        return particlesFromHost<Dim>(comm.size() > 1 ? rankShare(ics, comm) : ics, fields, h);
     }
 
     // The periodic halo only holds images within one box length: fail before any output when
@@ -91,7 +101,11 @@ private:
             }
     }
 
+    io::SnapshotMeta snapshotMeta() const;
     void writeSnapshot(double t, const std::string& name = "");
+    void writeCheckpoint(double t, long step);
+    // Whether any rank was asked to stop, or (rank 0's clock) a periodic checkpoint is due.
+    bool anyRank(bool local) const { return _driver.comm().max(local ? 1.0 : 0.0) > 0.0; }
     void recordDiagnostics(double t, long step, double dt);
     void writeDiagnostics() const;
 
@@ -102,6 +116,8 @@ private:
     KickDriftKick<Scheme> _integrator;
     int _snapshot_index = 0;
     std::string _diagnostics;
+    bool _resumed = false; // restored from a restart file: the first segment is under way
+    long _resumed_step = 0;
     std::optional<analysis::KhiAnalysis> _khi; // analysis.khi: the diagnostics per snapshot
 };
 
@@ -115,9 +131,10 @@ std::string densitySummary(const HydroDriver<Dim>& driver) {
         return "";
     const auto rho = p.scalar(Field::Density);
     const auto m = p.m;
-    const auto sums = deterministicSum<1>(
+    const auto mass = deterministicSum<1>(
         "billow::Simulation::densityCheck", p.nLocal(),
         KOKKOS_LAMBDA(const Index i, double* s) { s[0] += m(i); });
+    const auto sums = driver.comm().sumInRankOrder(std::vector<double>{mass[0]});
     double lo = 0.0, hi = 0.0;
     Kokkos::parallel_reduce(
         "billow::Simulation::densityRange", Kokkos::RangePolicy<ExecSpace>(0, p.nLocal()),
@@ -126,6 +143,8 @@ std::string densitySummary(const HydroDriver<Dim>& driver) {
             b = rho(i) > b ? rho(i) : b;
         },
         Kokkos::Min<double>(lo), Kokkos::Max<double>(hi));
+    lo = driver.comm().min(lo);
+    hi = driver.comm().max(hi);
     const double mean = sums[0] / driver.box().volume();
     std::ostringstream s;
     s << "density check: box mean M/V = " << mean << ", SPH density min " << lo << " max " << hi
@@ -136,8 +155,7 @@ std::string densitySummary(const HydroDriver<Dim>& driver) {
 } // namespace Impl
 
 template <class Scheme>
-void Simulation<Scheme>::writeSnapshot(double t, const std::string& name) {
-    ScopedRegion region("billow::Simulation::snapshot");
+io::SnapshotMeta Simulation<Scheme>::snapshotMeta() const {
     io::SnapshotMeta meta;
     meta.deck_yaml = _deck.resolvedText();
     for (const auto& section : _deck.resolved())
@@ -148,15 +166,94 @@ void Simulation<Scheme>::writeSnapshot(double t, const std::string& name) {
                 section.first.as<std::string>() + "." + entry.first.as<std::string>(), value.str());
         }
     meta.code = buildInfo();
+    return meta;
+}
+
+template <class Scheme>
+void Simulation<Scheme>::writeSnapshot(double t, const std::string& name) {
+    ScopedRegion region("billow::Simulation::snapshot");
+    const io::SnapshotMeta meta = snapshotMeta();
     const auto path = std::filesystem::path(_config.output.directory) /
                       (name.empty() ? io::snapshotName(_snapshot_index++) : name);
-    const io::ParticleData host = _driver.toHost(t);
+    const io::ParticleData host = _driver.toHost(t); // all particles, on rank 0
+    if (!_driver.comm().root())
+        return;
     io::writeSnapshot(path.string(), host, meta);
     // The KHI diagnostics of every regular snapshot (not of a failure's last state).
     if (_khi && name.empty()) {
         _khi->add(host, path.string());
         _khi->write(_config.output.directory);
     }
+}
+
+// Doubles as text that reads back to the same bits.
+inline std::string exactText(double value) {
+    char text[40];
+    std::snprintf(text, sizeof(text), "%.17g", value);
+    return text;
+}
+
+template <class Scheme>
+void Simulation<Scheme>::writeCheckpoint(double t, long step) {
+    ScopedRegion region("billow::Simulation::checkpoint");
+    io::SnapshotMeta meta = snapshotMeta();
+    const TimeLoopState loop = _integrator.state();
+    meta.restart = {{"FormatVersion", "1"},
+                    {"Time", exactText(t)},
+                    {"Step", std::to_string(step)},
+                    {"SnapshotIndex", std::to_string(_snapshot_index)},
+                    {"SegmentBegin", exactText(loop.segment_begin)},
+                    {"SegmentLength", exactText(loop.segment_length)},
+                    {"TickNow", std::to_string(loop.ti_now)},
+                    {"MaxTicks", std::to_string(loop.max_ticks)},
+                    {"LoopSteps", std::to_string(loop.steps)},
+                    {"Ranks", std::to_string(_driver.comm().size())}};
+    const auto counters = _scheme.restartState();
+    for (std::size_t k = 0; k < counters.size(); ++k)
+        meta.restart.emplace_back("SchemeCounter" + std::to_string(k), std::to_string(counters[k]));
+    meta.restart_diagnostics = _diagnostics;
+    const io::ParticleData host = _driver.toHost(t, true);
+    if (_driver.comm().root())
+        io::writeSnapshot(
+            (std::filesystem::path(_config.output.directory) / "restart.hdf5").string(), host,
+            meta);
+}
+
+template <class Scheme>
+void Simulation<Scheme>::restore(const io::ParticleData& all, const io::RestartState& state,
+                                 const std::string& path) {
+    _driver.restore(all, path);
+    TimeLoopState loop;
+    loop.segment_begin = state.number(path, "SegmentBegin");
+    loop.segment_length = state.number(path, "SegmentLength");
+    loop.ti_now = static_cast<int>(state.number(path, "TickNow"));
+    loop.max_ticks = static_cast<int>(state.number(path, "MaxTicks"));
+    loop.steps = static_cast<long>(state.number(path, "LoopSteps"));
+    _integrator.restore(loop);
+    std::vector<long long> counters;
+    for (std::size_t k = 0; k < _scheme.restartState().size(); ++k)
+        counters.push_back(
+            static_cast<long long>(state.number(path, "SchemeCounter" + std::to_string(k))));
+    _scheme.restoreState(counters);
+    _snapshot_index = static_cast<int>(state.number(path, "SnapshotIndex"));
+    _resumed_step = static_cast<long>(state.number(path, "Step"));
+    _diagnostics = state.diagnostics;
+    _resumed = true;
+    // The KHI diagnostics cover every snapshot: add the ones written before the checkpoint.
+    if (_khi && _driver.comm().root())
+        for (int k = 0; k < _snapshot_index; ++k) {
+            const auto snapshot =
+                std::filesystem::path(_config.output.directory) / io::snapshotName(k);
+            // Rank 0 alone reads them: a bad file must not stop it while the others wait.
+            try {
+                _khi->add(io::readSnapshot(snapshot.string(), Dim,
+                                           analysis::KhiAnalysis::snapshotDatasets()),
+                          snapshot.string());
+            } catch (const std::exception& e) {
+                std::printf("billow: the KHI diagnostics skip %s: %s\n", snapshot.string().c_str(),
+                            e.what());
+            }
+        }
 }
 
 template <class Scheme>
@@ -171,6 +268,8 @@ void Simulation<Scheme>::recordDiagnostics(double t, long step, double dt) {
 
 template <class Scheme>
 void Simulation<Scheme>::writeDiagnostics() const {
+    if (!_driver.comm().root())
+        return;
     const auto path = std::filesystem::path(_config.output.directory) / "diagnostics.csv";
     io::writeTextAtomically(path.string(), "time,step,dt,kinetic,internal,total,momentum_x,"
                                            "momentum_y,momentum_z,mass\n" +
@@ -182,43 +281,63 @@ int Simulation<Scheme>::run() {
     namespace fs = std::filesystem;
     const auto& tp = _config.time;
     const auto& op = _config.output;
-    fs::create_directories(op.directory);
-    io::writeTextAtomically((fs::path(op.directory) / "run.yaml").string(), _deck.resolvedText());
-    std::printf("billow: %s\n%s", describe().c_str(), _deck.resolvedSummary().c_str());
+    const bool root = _driver.comm().root();
+    const std::string description = describe();
+    if (root) {
+        fs::create_directories(op.directory);
+        io::writeTextAtomically((fs::path(op.directory) / "run.yaml").string(),
+                                _deck.resolvedText());
+        std::printf("billow: %s\n%s", description.c_str(), _deck.resolvedSummary().c_str());
+    }
 
-    double t = tp.begin;
-    long step = 0;
+    double t = _resumed ? _integrator.time() : tp.begin;
+    long step = _resumed ? _resumed_step : 0;
     double last_dt = 0.0;
     // The step loop's own cost, without start-up and outputs: the rate perf/swift compares.
     double step_seconds = 0.0;
     double updates = 0.0;
-    io::Progress progress(op.progress, tp.begin, tp.end);
+    io::Progress progress(root ? op.progress : "never", tp.begin, tp.end);
     const double eps = 1e-12 * std::max(1.0, std::abs(tp.end));
     // Segments end at outputs; all particles are synchronised there.
     auto segmentEnd = [&](double from) {
         return op.snapshot_every > 0.0 ? std::min(from + op.snapshot_every, tp.end) : tp.end;
     };
+    installStopHandlers();
+    Kokkos::Timer since_checkpoint;
+    int stopped_by = 0;
     try {
-        _integrator.beginSegment(t, std::max(segmentEnd(t), t + eps));
-        recordDiagnostics(t, step, 0.0);
-        writeSnapshot(t);
-        writeDiagnostics();
+        if (!_resumed) {
+            _integrator.beginSegment(t, std::max(segmentEnd(t), t + eps));
+            recordDiagnostics(t, step, 0.0);
+            writeSnapshot(t);
+            writeDiagnostics();
+        }
         while (t < tp.end - eps && (tp.max_steps == 0 || step < tp.max_steps)) {
             Kokkos::Timer timer;
             const bool synchronised = _integrator.step();
             ExecSpace().fence();
             step_seconds += timer.seconds();
-            updates += _integrator.report().active;
+            updates += _integrator.report().active_global;
             last_dt = _integrator.time() - t;
             t = _integrator.time();
             ++step;
             if (step % op.diagnostics_every == 0)
                 recordDiagnostics(t, step, last_dt);
-            progress.update(step, t, last_dt, _integrator.report().active);
+            progress.update(step, t, last_dt, _integrator.report().active_global);
             if (synchronised && t < tp.end - eps) {
                 writeSnapshot(t);
                 writeDiagnostics();
                 _integrator.beginSegment(t, segmentEnd(t));
+            }
+            // A stop request or a due checkpoint on any rank: every rank writes together.
+            if (anyRank(stopSignal() != 0)) {
+                stopped_by = static_cast<int>(_driver.comm().max(stopSignal()));
+                break;
+            }
+            if (op.checkpoint_every > 0.0 &&
+                anyRank(root && since_checkpoint.seconds() >= op.checkpoint_every)) {
+                writeCheckpoint(t, step);
+                since_checkpoint.reset();
             }
         }
     } catch (const BadStateError&) {
@@ -228,22 +347,43 @@ int Simulation<Scheme>::run() {
         throw;
     }
     progress.finish();
+    // Stopped by a signal, or by time.max_steps with checkpoints on: continue with --restart.
+    // Written before the closing row below, which a run that goes on would not have.
+    const bool unfinished = t < tp.end - eps;
+    if (unfinished && (stopped_by != 0 || op.checkpoint_every > 0.0))
+        writeCheckpoint(t, step);
     if (step % op.diagnostics_every != 0)
         recordDiagnostics(t, step, last_dt);
+    if (stopped_by != 0 && unfinished) {
+        writeDiagnostics();
+        if (root)
+            std::printf("billow: stopped by signal %d at step %ld, t = %g; continue with "
+                        "billow run --restart %s\n",
+                        stopped_by, step, t,
+                        (fs::path(op.directory) / "restart.hdf5").string().c_str());
+        return 0;
+    }
     if (step > 0)
         writeSnapshot(t);
     writeDiagnostics();
     const std::string check = Impl::densitySummary(_driver);
+    const auto& comm = _driver.comm();
+    const double n = static_cast<double>(_driver.nGlobal());
+    // Memory summed over ranks, per particle of the whole run.
+    const double resident = static_cast<double>(comm.sum(_driver.residentBytes()));
+    const double peak = static_cast<double>(comm.sum(peakResidentBytes()));
+    step_seconds = comm.max(step_seconds); // the slowest rank sets the pace
+    if (!root)
+        return 0;
     if (!check.empty())
         std::printf("billow: %s\n", check.c_str());
     std::printf("billow: %ld steps to t = %g; %d snapshots, diagnostics.csv and run.yaml in %s\n",
                 step, t, _snapshot_index, fs::absolute(op.directory).string().c_str());
-    const double n = static_cast<double>(_driver.particles().nLocal());
     std::printf("billow: timing: %.6g s in %ld steps, %.6g particle updates, %.6g updates/s on "
-                "%d threads; memory: %.0f bytes/particle resident in particle fields and lists, "
-                "peak RSS %.0f bytes/particle\n",
+                "%d ranks x %d threads; memory: %.0f bytes/particle resident in particle fields "
+                "and lists, peak RSS %.0f bytes/particle\n",
                 step_seconds, step, updates, step_seconds > 0.0 ? updates / step_seconds : 0.0,
-                ExecSpace().concurrency(), _driver.residentBytes() / n, peakResidentBytes() / n);
+                comm.size(), ExecSpace().concurrency(), resident / n, peak / n);
     return 0;
 }
 

@@ -5,6 +5,11 @@
 
 namespace billow {
 
+namespace io {
+struct ParticleData;
+struct RestartState;
+} // namespace io
+
 //! A fully validated run, ready to start.
 class SimulationBase {
 public:
@@ -13,6 +18,10 @@ public:
     virtual int run() = 0;
     //! One line describing the compiled configuration (scheme, kernel, dimension, N).
     virtual std::string describe() const = 0;
+    //! Continues from the restart file `path`: `all` is its particle data (every particle,
+    //! sorted by ID), `state` the time loop's. Call before run(). Collective.
+    virtual void restore(const io::ParticleData& all, const io::RestartState& state,
+                         const std::string& path) = 0;
 };
 
 } // namespace billow

@@ -1,29 +1,49 @@
 //! \brief Ghost particles: the plan saying which particle each ghost copies, and the copy itself.
 //!
-//! On one rank every ghost is a periodic image of a local particle, shifted by a multiple of the
-//! box length. Under MPI the same plan gains per-rank send and receive lists; passes keep calling
-//! updateGhosts() with the fields they read, so schemes never see the difference.
+//! A ghost is a copy of a particle that some local particle may interact with: a periodic image
+//! of one of this rank's own particles, or (under MPI) a particle of another rank, possibly
+//! shifted by a box length too. The plan is built once per neighbour-list build, from the
+//! ranks' domains; passes call updateGhosts() with the fields they read and reuse it.
+//! Ghosts are stored after the locals in the order of their source rank, then of the sender's
+//! local index and image, so the layout is deterministic. With one rank the copies stay on the
+//! device and nothing is communicated.
 #pragma once
 
+#include "comm/Communicator.hpp"
+#include "comm/Decomposition.hpp"
 #include "core/Box.hpp"
 #include "core/ParticleSet.hpp"
 
+#include <vector>
+
 namespace billow {
 
-//! Where each ghost comes from.
+//! Which copies this rank sends, and how many ghosts it receives from each rank.
 template <int Dim>
 struct HaloPlan {
-    IndexView<> source; //!< local index that ghost g copies
+    IndexView<> source; //!< local index each sent copy is made from, grouped by destination
     IndexView<> image;  //!< periodic image code: sum_d (s_d + 1) 3^d with s_d in {-1, 0, 1}
-    Index n_ghost = 0;  //!< number of ghosts
-    double width = 0.0; //!< halo width the plan was built for
+    std::vector<std::size_t> send_counts; //!< copies sent to each rank (own images included)
+    std::vector<std::size_t> recv_counts; //!< ghosts received from each rank
+    Index n_ghost = 0;                    //!< number of ghosts
+    double width = 0.0;                   //!< halo width the plan was built for
+    const Communicator* comm = nullptr;   //!< the ranks (null: one rank)
 };
 
-//! Builds the periodic-image plan for the local particles of `particles`: every local particle
-//! closer than `width` to a periodic face gets one ghost per image it has within `width`.
-//! Requires width <= min L_d (checked). Open boxes get an empty plan.
+//! Builds the plan for the local particles of `particles`: every image (periodic shifts by 0
+//! or +-1 box lengths per dimension) of a local that lies within `width` of a rank's domain
+//! (per dimension) is sent to that rank, except a particle's identity image to its own rank.
+//! Locals may lie outside their own domain (drift since the last migration): the width grows
+//! by the largest such distance. Requires width <= min L_d in a periodic box (checked).
 template <int Dim>
-HaloPlan<Dim> buildHaloPlan(const ParticleSet<Dim>& particles, const Box<Dim>& box, double width);
+HaloPlan<Dim> buildHaloPlan(const ParticleSet<Dim>& particles, const Box<Dim>& box, double width,
+                            const Decomposition<Dim>& domains, const Communicator& comm);
+
+//! The plan of a single rank (the whole box is its domain).
+template <int Dim>
+HaloPlan<Dim> buildHaloPlan(const ParticleSet<Dim>& particles, const Box<Dim>& box, double width) {
+    return buildHaloPlan(particles, box, width, Decomposition<Dim>(), Communicator::self());
+}
 
 //! Sizes the ghost region of `particles` for `plan` and copies `fields` from the sources;
 //! positions are shifted by their image's box offset.

@@ -80,6 +80,13 @@ void ParticleSet<Dim>::permuteLocal(const IndexView<>& order) {
 }
 
 template <int Dim>
+void ParticleSet<Dim>::resetLocal(Index n_local) {
+    _n_local = n_local;
+    _n_ghost = 0;
+    _capacity = n_local;
+}
+
+template <int Dim>
 void ParticleSet<Dim>::check(Field f, FieldKind kind) const {
     if (!has(f))
         throw std::logic_error(std::string("billow: field ") + nameOf(f) + " was not allocated");

@@ -41,6 +41,9 @@ public:
     void resizeGhosts(Index n_ghost);
     //! Reorders the local particles: new particle k is old particle `order(k)`. Drops ghosts.
     void permuteLocal(const IndexView<>& order);
+    //! Declares `n_local` locals and no ghosts after a caller (migration) replaced every View,
+    //! through forEachView, with one of exactly `n_local` rows.
+    void resetLocal(Index n_local);
 
     //! Positions.
     VectorView<Dim> x;

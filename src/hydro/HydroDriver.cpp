@@ -2,14 +2,23 @@
 #include "hydro/HydroDriver.hpp"
 
 #include "Math.hpp"
+#include "comm/GatherParticles.hpp"
+#include "comm/Migrate.hpp"
 #include "core/Reduce.hpp"
+#include "io/InputError.hpp"
+
+#include <algorithm>
+#include <string>
+#include <vector>
 
 namespace billow {
 
 template <int Dim>
 HydroDriver<Dim>::HydroDriver(const Box<Dim>& box, ParticleSet<Dim> particles, double skin,
-                              NeighborCriterion criterion)
-    : _box(box), _particles(std::move(particles)), _skin(skin), _criterion(criterion) {}
+                              NeighborCriterion criterion, const Communicator& comm,
+                              double imbalance)
+    : _box(box), _particles(std::move(particles)), _skin(skin), _criterion(criterion), _comm(comm),
+      _imbalance(imbalance) {}
 
 namespace Impl {
 
@@ -30,8 +39,10 @@ void searchRadius(const ScalarView<>& h, const ScalarView<>& radius, Index n, do
         KOKKOS_LAMBDA(const Index i) { radius(i) = factor * h(i); });
 }
 
+// Over all ranks: the lower (or upper) corner of the particles' bounding box.
 template <int Dim>
-kernels::Vec<Dim> extremum(const VectorView<Dim>& x, Index n, bool upper) {
+kernels::Vec<Dim> extremum(const VectorView<Dim>& x, Index n, bool upper,
+                           const Communicator& comm) {
     kernels::Vec<Dim> e;
     for (int d = 0; d < Dim; ++d) {
         double value = 0.0;
@@ -45,7 +56,7 @@ kernels::Vec<Dim> extremum(const VectorView<Dim>& x, Index n, bool upper) {
                 "billow::HydroDriver::bounds", Kokkos::RangePolicy<ExecSpace>(0, n),
                 KOKKOS_LAMBDA(const Index i, double& m) { m = x(i, d) < m ? x(i, d) : m; },
                 Kokkos::Min<double>(value));
-        e[d] = value;
+        e[d] = upper ? comm.max(value) : comm.min(value);
     }
     return e;
 }
@@ -73,19 +84,94 @@ io::Dataset hostColumns(const char* name, const View& view, Index n) {
     return out;
 }
 
+// The row of each of the first n IDs of `id` in `all` (sorted by ID).
+template <class IdView>
+std::vector<std::size_t> rowsById(const IdView& id, Index n, const io::ParticleData& all,
+                                  const std::string& source) {
+    const auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), id);
+    std::vector<std::size_t> rows(n);
+    for (Index i = 0; i < n; ++i) {
+        const auto it = std::lower_bound(all.ids.begin(), all.ids.end(), host(i));
+        if (it == all.ids.end() || *it != host(i))
+            throw InputError(source + ": particle ID " + std::to_string(host(i)) +
+                             " is missing from the restart file");
+        rows[i] = static_cast<std::size_t>(it - all.ids.begin());
+    }
+    return rows;
+}
+
+// view(i) = row rows[i] of `data` (`columns` values per particle as hostColumns writes them),
+// times `scale`.
+template <class View>
+void fromColumns(const View& view, Index n, const std::vector<double>& data, int columns,
+                 const std::vector<std::size_t>& rows, double scale = 1.0) {
+    auto host = Kokkos::create_mirror_view(view);
+    constexpr int rank = View::rank;
+    for (Index i = 0; i < n; ++i) {
+        const double* row = data.data() + rows[i] * columns;
+        if constexpr (rank == 1) {
+            host(i) = static_cast<typename View::value_type>(scale * row[0]);
+        } else if constexpr (rank == 2) {
+            for (std::size_t d = 0; d < host.extent(1); ++d)
+                host(i, d) = scale * row[d];
+        } else {
+            for (std::size_t d = 0; d < host.extent(1); ++d)
+                for (std::size_t e = 0; e < host.extent(2); ++e)
+                    host(i, d, e) = scale * row[3 * d + e];
+        }
+    }
+    Kokkos::deep_copy(view, host);
+}
+
 } // namespace Impl
+
+template <int Dim>
+void HydroDriver<Dim>::restore(const io::ParticleData& all, const std::string& source) {
+    auto dataset = [&](const std::string& name) -> const io::Dataset& {
+        for (const auto& d : all.extra)
+            if (d.name == name)
+                return d;
+        throw InputError(source + ": the restart file has no PartType0/" + name +
+                         ", which this run needs");
+    };
+    auto& p = _particles;
+    std::vector<std::size_t> rows = Impl::rowsById(p.id, p.nLocal(), all, source);
+    // The list's positions and h first, to build the list the checkpointed run held.
+    Impl::fromColumns(p.x, p.nLocal(), dataset("ListPositions").data, 3, rows);
+    Impl::fromColumns(p.h, p.nLocal(), dataset("ListSmoothingLength").data, 1, rows);
+    Impl::fromColumns(p.v, p.nLocal(), all.velocities, 3, rows);
+    Impl::fromColumns(p.m, p.nLocal(), all.masses, 1, rows);
+    p.forEachOptionalView([&](const auto& view, Field field) {
+        if (field == Field::InternalEnergy)
+            Impl::fromColumns(view, p.nLocal(), all.internal_energy, 1, rows);
+        else
+            Impl::fromColumns(view, p.nLocal(), dataset(nameOf(field)).data,
+                              dataset(nameOf(field)).columns, rows);
+    });
+    rebuildNeighbors();
+    // Migration moved and reordered the locals: find their rows again.
+    rows = Impl::rowsById(p.id, p.nLocal(), all, source);
+    Impl::fromColumns(p.x, p.nLocal(), all.coordinates, 3, rows);
+    // Files hold the support radius 2h; halving is exact.
+    Impl::fromColumns(p.h, p.nLocal(), all.smoothing_length, 1, rows, 0.5);
+    billow::updateGhosts(_particles, _box, _halo, FieldBit::Position | FieldBit::SmoothingLength);
+}
 
 template <int Dim>
 void HydroDriver<Dim>::rebuildNeighbors(bool reorder) {
     ScopedRegion region("billow::HydroDriver::rebuildNeighbors");
-    const Index n = _particles.nLocal();
     if (_box.periodic)
-        Impl::wrapPositions<Dim>(_particles.x, n, _box);
+        Impl::wrapPositions<Dim>(_particles.x, _particles.nLocal(), _box);
+
+    if (reorder && _comm.size() > 1)
+        distribute();
+    const Index n = _particles.nLocal();
 
     const double factor = searchFactor();
     const double width = searchWidth();
 
-    // Locals in cell order first, so that neighbours sit close in memory.
+    // Every rank uses the same grid (the box, or all particles' bounding box), so that list
+    // rows keyed by ID come out in the same order whatever the decomposition.
     kernels::Vec<Dim> lo, hi;
     if (_box.periodic) {
         for (int d = 0; d < Dim; ++d) {
@@ -93,27 +179,69 @@ void HydroDriver<Dim>::rebuildNeighbors(bool reorder) {
             hi[d] = _box.length[d] + width;
         }
     } else {
-        lo = Impl::extremum<Dim>(_particles.x, n, false);
-        hi = Impl::extremum<Dim>(_particles.x, n, true);
+        lo = Impl::extremum<Dim>(_particles.x, n, false, _comm);
+        hi = Impl::extremum<Dim>(_particles.x, n, true, _comm);
         for (int d = 0; d < Dim; ++d)
             hi[d] = hi[d] > lo[d] ? hi[d] + 1e-12 * (hi[d] - lo[d]) : lo[d] + width;
     }
     // Cap cells near the particle count: more cells than particles only costs memory.
-    const long max_cells = 4L * (n + _halo.n_ghost) + 64;
+    const long max_cells = 4L * nGlobal() + 64;
     const auto grid = CellGrid<Dim>::make(lo, hi, width, max_cells);
     if (reorder)
         _particles.permuteLocal(cellSort<Dim>(_particles.x, n, grid).sorted);
 
-    _halo = buildHaloPlan(_particles, _box, width);
-    billow::updateGhosts(_particles, _box, _halo, FieldBit::Position | FieldBit::SmoothingLength);
+    _halo = buildHaloPlan(_particles, _box, width, _domains, _comm);
+    billow::updateGhosts(_particles, _box, _halo,
+                         FieldBit::Position | FieldBit::SmoothingLength | FieldBit::Id);
 
     const Index total = _particles.nTotal();
     _radius = ScalarView<>("billow::HydroDriver::radius", total);
     Impl::searchRadius<Dim>(_particles.h, _radius, total, factor);
-    _neighbors = buildNeighborList<Dim>(_particles.x, _radius, n, total, grid, _criterion);
+    _neighbors =
+        buildNeighborList<Dim>(_particles.x, _radius, n, total, grid, _criterion, _particles.id);
     _x_built = VectorView<Dim>("billow::HydroDriver::xBuilt", n);
     Kokkos::deep_copy(_x_built, Kokkos::subview(_particles.x, std::make_pair(0, n), Kokkos::ALL));
+    _h_built = ScalarView<>("billow::HydroDriver::hBuilt", n);
+    Kokkos::deep_copy(_h_built, Kokkos::subview(_particles.h, std::make_pair(0, n)));
     _displacement = 0.0;
+}
+
+template <int Dim>
+void HydroDriver<Dim>::distribute() {
+    ScopedRegion region("billow::HydroDriver::distribute");
+    const Index n = _particles.nLocal();
+    // Each particle weighs 1 + its pairs in the last list: the work of the passes.
+    ScalarView<> weight("billow::HydroDriver::weight", n);
+    const bool listed = _neighbors.n_query == n && _neighbors.offsets.extent(0) > 0;
+    const auto offsets = _neighbors.offsets;
+    Kokkos::parallel_for(
+        "billow::HydroDriver::weight", Kokkos::RangePolicy<ExecSpace>(0, n),
+        KOKKOS_LAMBDA(const Index i) {
+            weight(i) = 1.0 + (listed ? double(offsets(i + 1) - offsets(i)) : 0.0);
+        });
+    const auto work = deterministicSum<1>(
+        "billow::HydroDriver::work", n,
+        KOKKOS_LAMBDA(const Index i, double* s) { s[0] += weight(i); });
+    const double heaviest = _comm.max(work[0]);
+    const double mean = _comm.sumInRankOrder(std::vector<double>{work[0]})[0] / _comm.size();
+    if (!_decomposed || heaviest > _imbalance * mean) {
+        kernels::Vec<Dim> lo, hi;
+        if (_box.periodic) {
+            for (int d = 0; d < Dim; ++d) {
+                lo[d] = 0.0;
+                hi[d] = _box.length[d];
+            }
+        } else {
+            lo = Impl::extremum<Dim>(_particles.x, n, false, _comm);
+            hi = Impl::extremum<Dim>(_particles.x, n, true, _comm);
+        }
+        _domains =
+            Decomposition<Dim>::bisect(_particles.x, weight, n, lo, hi, _box.periodic, _comm);
+        _decomposed = true;
+    }
+    migrate(_particles, _domains.owners(_particles.x, n), _comm);
+    _halo = HaloPlan<Dim>{}; // the old plan's indices refer to the old locals
+    _x_built = VectorView<Dim>();
 }
 
 template <int Dim>
@@ -135,6 +263,8 @@ bool HydroDriver<Dim>::refreshNeighbors() {
             Kokkos::Max<double>(d2_max));
     else
         d2_max = 1e300;
+    // Every rank decides alike: a pair's two particles may live on different ranks.
+    d2_max = _comm.max(d2_max);
     const double margin = 2.0 * math::sqrt(d2_max);
     const auto h = _particles.h;
     const auto radius = _radius;
@@ -146,7 +276,7 @@ bool HydroDriver<Dim>::refreshNeighbors() {
                 bad += 2.0 * h(i) + margin > radius(i) ? 1 : 0;
             },
             too_wide);
-    if (too_wide > 0) {
+    if (_comm.sum(too_wide) > 0) {
         rebuildNeighbors();
         return true;
     }
@@ -158,15 +288,14 @@ bool HydroDriver<Dim>::refreshNeighbors() {
 template <int Dim>
 double HydroDriver<Dim>::searchWidth() const {
     const Index n = _particles.nLocal();
-    if (n == 0) // an empty rank has nothing to search for
-        return 0.0;
     double h_max = 0.0;
     const auto h = _particles.h;
-    Kokkos::parallel_reduce(
-        "billow::HydroDriver::hmax", Kokkos::RangePolicy<ExecSpace>(0, n),
-        KOKKOS_LAMBDA(const Index i, double& m) { m = h(i) > m ? h(i) : m; },
-        Kokkos::Max<double>(h_max));
-    return searchFactor() * h_max;
+    if (n > 0) // an empty rank has nothing to search for
+        Kokkos::parallel_reduce(
+            "billow::HydroDriver::hmax", Kokkos::RangePolicy<ExecSpace>(0, n),
+            KOKKOS_LAMBDA(const Index i, double& m) { m = h(i) > m ? h(i) : m; },
+            Kokkos::Max<double>(h_max));
+    return searchFactor() * _comm.max(h_max);
 }
 
 namespace {
@@ -182,7 +311,8 @@ std::size_t HydroDriver<Dim>::residentBytes() const {
     std::size_t bytes = bytesOf(p.x) + bytesOf(p.v) + bytesOf(p.m) + bytesOf(p.h) + bytesOf(p.id);
     p.forEachOptionalView([&](const auto& view, Field) { bytes += bytesOf(view); });
     bytes += bytesOf(_neighbors.neighbors) + bytesOf(_neighbors.offsets);
-    bytes += bytesOf(_radius) + bytesOf(_x_built) + bytesOf(_halo.source) + bytesOf(_halo.image);
+    bytes += bytesOf(_radius) + bytesOf(_x_built) + bytesOf(_h_built) + bytesOf(_halo.source) +
+             bytesOf(_halo.image);
     return bytes;
 }
 
@@ -222,7 +352,7 @@ std::array<double, 2> HydroDriver<Dim>::minHMaxSpeed() const {
             m = v2 > m ? v2 : m;
         },
         Kokkos::Max<double>(v2_max));
-    return {h_min, math::sqrt(v2_max)};
+    return {_comm.min(h_min), math::sqrt(_comm.max(v2_max))};
 }
 
 template <int Dim>
@@ -243,17 +373,19 @@ Totals HydroDriver<Dim>::totals() const {
             s[1] += 0.5 * m(i) * v2;
             s[2] += has_u ? m(i) * u(i) : 0.0;
         });
+    const std::vector<double> global =
+        _comm.sumInRankOrder(std::vector<double>(sums.begin(), sums.end()));
     Totals t;
-    t.mass = sums[0];
-    t.kinetic = sums[1];
-    t.internal = sums[2];
+    t.mass = global[0];
+    t.kinetic = global[1];
+    t.internal = global[2];
     for (int d = 0; d < Dim; ++d)
-        t.momentum[d] = sums[3 + d];
+        t.momentum[d] = global[3 + d];
     return t;
 }
 
 template <int Dim>
-io::ParticleData HydroDriver<Dim>::toHost(double time) const {
+io::ParticleData HydroDriver<Dim>::toHost(double time, bool checkpoint) const {
     const Index n = _particles.nLocal();
     const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _particles.x);
     const auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), _particles.v);
@@ -272,8 +404,10 @@ io::ParticleData HydroDriver<Dim>::toHost(double time) const {
     p.ids.resize(n);
     for (Index i = 0; i < n; ++i) {
         for (int d = 0; d < Dim; ++d) {
-            // Between list rebuilds positions may sit just outside a periodic box.
-            p.coordinates[3 * i + d] = _box.periodic ? _box.wrap(x(i, d), d) : x(i, d);
+            // Between list rebuilds positions may sit just outside a periodic box; a checkpoint
+            // keeps them there, where the list's pairs expect them.
+            p.coordinates[3 * i + d] =
+                _box.periodic && !checkpoint ? _box.wrap(x(i, d), d) : x(i, d);
             p.velocities[3 * i + d] = v(i, d);
         }
         p.masses[i] = m(i);
@@ -289,7 +423,13 @@ io::ParticleData HydroDriver<Dim>::toHost(double time) const {
     });
     if (p.internal_energy.empty())
         p.internal_energy.assign(n, 0.0);
-    return p;
+    if (checkpoint) {
+        if (_x_built.extent(0) != static_cast<std::size_t>(n))
+            throw std::logic_error("billow: checkpoint without a current neighbour list");
+        p.extra.push_back(Impl::hostColumns("ListPositions", _x_built, n));
+        p.extra.push_back(Impl::hostColumns("ListSmoothingLength", _h_built, n));
+    }
+    return gatherParticles(p, _comm);
 }
 
 template <int Dim>

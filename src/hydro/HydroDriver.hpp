@@ -1,10 +1,14 @@
 //! \brief Owns the particles, halo and neighbour list of a run, and launches schemes' passes.
 //!
 //! Schemes call pass() with a pair functor and the fields it reads from ghosts; the driver
-//! refreshes those ghost fields and runs the generic traversal. Under MPI only this class (and
-//! the halo) learn about other ranks.
+//! refreshes those ghost fields and runs the generic traversal. Under MPI only this class (with
+//! the halo, migration and the global reductions it offers) learns about other ranks: it owns
+//! the decomposition, moves particles to their owners at each list build, and makes every
+//! quantity that decides control flow (search width, list validity, time steps) global.
 #pragma once
 
+#include "comm/Communicator.hpp"
+#include "comm/Decomposition.hpp"
 #include "comm/Halo.hpp"
 #include "core/Box.hpp"
 #include "core/ParticleSet.hpp"
@@ -32,8 +36,12 @@ public:
     //! Takes the initial particles; `skin` widens the neighbour-search radius 2h by (1 + skin);
     //! `criterion` is the pair set the scheme's passes need (Gather for density-only schemes,
     //! Symmetric when a pass needs every j with i inside j's support).
+    //! `particles` are this rank's share of the initial particles (any share: the first
+    //! list build moves each to the rank that owns its position). The domains are bisected
+    //! again when the heaviest rank's pair work exceeds `imbalance` times the mean.
     HydroDriver(const Box<Dim>& box, ParticleSet<Dim> particles, double skin,
-                NeighborCriterion criterion = NeighborCriterion::Gather);
+                NeighborCriterion criterion = NeighborCriterion::Gather,
+                const Communicator& comm = Communicator::world(), double imbalance = 1.1);
 
     //! The particles (locals then ghosts).
     ParticleSet<Dim>& particles() { return _particles; }
@@ -43,11 +51,29 @@ public:
     const Box<Dim>& box() const { return _box; }
     //! The current neighbour list (rows: local particles).
     const NeighborList<>& neighbors() const { return _neighbors; }
+    //! The ranks.
+    const Communicator& comm() const { return _comm; }
+    //! The ranks' domains.
+    const Decomposition<Dim>& domains() const { return _domains; }
+    //! Particles on all ranks.
+    long long nGlobal() const { return _comm.sum(_particles.nLocal()); }
+    //! Sum over ranks of a local count (all ranks call it).
+    long long globalCount(std::size_t local) const {
+        return _comm.sum(static_cast<long long>(local));
+    }
+    //! Global minimum of a local value (all ranks call it).
+    double globalMin(double local) const { return _comm.min(local); }
 
-    //! Wraps positions into a periodic box, reorders locals by cell, rebuilds the halo plan and
-    //! the neighbour list for search radius 2 h (1 + skin) with the scheme's criterion.
-    //! With `reorder` false the locals keep their order (per-particle scratch stays valid).
+    //! Wraps positions into a periodic box, moves particles to the ranks owning their
+    //! positions (bisecting the domains again first if the work is out of balance), reorders
+    //! locals by cell, rebuilds the halo plan and the neighbour list for search radius
+    //! 2 h (1 + skin) with the scheme's criterion. With `reorder` false the locals keep their
+    //! rank and order (per-particle scratch stays valid). Collective.
     void rebuildNeighbors(bool reorder = true);
+    //! Bisects the domains again if the work is out of balance (or was never split), then
+    //! migrates the locals to their owners. Called by rebuildNeighbors; public only because
+    //! CUDA's extended lambdas may not live in private member functions.
+    void distribute();
     //! Keeps the neighbour list while it still holds every pair the current h can need
     //! (Verlet reuse: 2 h_i + 2 max displacement <= search radius of i); else rebuilds it.
     //! Returns whether it rebuilt. Positions are wrapped into the box only on a rebuild.
@@ -86,10 +112,20 @@ public:
     double searchWidth() const;
     //! Smallest h and largest |v| of the locals.
     std::array<double, 2> minHMaxSpeed() const;
-    //! Mass, energies and momentum of the locals.
+    //! Mass, energies and momentum of all particles (summed per rank, then in rank order).
     Totals totals() const;
-    //! Copies locals to the host in the snapshot layout, with the allocated scalar fields.
-    io::ParticleData toHost(double time) const;
+    //! Every rank's locals on rank 0 in ID order (the snapshot layout, with the allocated
+    //! scalar fields); other ranks get no particles. Collective. A `checkpoint` keeps the
+    //! positions as they are (unwrapped between list builds) and adds the list's state:
+    //! ListPositions and ListSmoothingLength, the x and h it was built from.
+    io::ParticleData toHost(double time, bool checkpoint = false) const;
+    //! Sets every field of the locals from `all` (every particle, sorted by ID; a checkpoint's
+    //! datasets), each local finding its row by ID. Throws InputError naming `source` if a
+    //! field the scheme allocates is missing. Then rebuilds the neighbour list from the saved
+    //! ListPositions and ListSmoothingLength, so that it is the list the checkpointed run held
+    //! (the same rows, in the same order), and sets x and h back to their current values.
+    //! Collective.
+    void restore(const io::ParticleData& all, const std::string& source);
     //! Bytes this driver keeps allocated: every particle field (locals and ghosts), the
     //! neighbour list and the search bookkeeping (radii, positions at the last build).
     std::size_t residentBytes() const;
@@ -102,10 +138,15 @@ private:
     ParticleSet<Dim> _particles;
     double _skin;
     NeighborCriterion _criterion;
+    const Communicator& _comm;
+    double _imbalance;
+    Decomposition<Dim> _domains;
+    bool _decomposed = false;
     HaloPlan<Dim> _halo;
     NeighborList<> _neighbors;
     ScalarView<> _radius;
     VectorView<Dim> _x_built;
+    ScalarView<> _h_built; // h when the list was built: its radii are 2 h (1 + skin)
     double _displacement = 0.0;
 };
 

@@ -63,16 +63,22 @@ inline IndexView<> rowsWithStatus(const IndexView<>& rows, const IntegerView<>& 
 template <int Dim>
 [[noreturn]] void failToConverge(const HydroDriver<Dim>& driver, const IndexView<>& rows,
                                  int iterations, double neighbours) {
-    Index i = 0;
-    Kokkos::deep_copy(i, Kokkos::subview(rows, 0));
-    ParticleId id = 0;
-    double h = 0.0;
-    Kokkos::deep_copy(id, Kokkos::subview(driver.particles().id, i));
-    Kokkos::deep_copy(h, Kokkos::subview(driver.particles().h, i));
     std::ostringstream msg;
-    msg << "billow: the smoothing-length iteration did not converge for " << rows.extent(0)
-        << " particles after " << iterations << " iterations (first: particle id " << id
-        << ", h = " << h << ", target hydro.neighbours = " << neighbours
+    msg << "billow: the smoothing-length iteration did not converge for "
+        << driver.globalCount(rows.extent(0)) << " particles after " << iterations
+        << " iterations (";
+    if (rows.extent(0) > 0) {
+        Index i = 0;
+        Kokkos::deep_copy(i, Kokkos::subview(rows, 0));
+        ParticleId id = 0;
+        double h = 0.0;
+        Kokkos::deep_copy(id, Kokkos::subview(driver.particles().id, i));
+        Kokkos::deep_copy(h, Kokkos::subview(driver.particles().h, i));
+        msg << "first on this rank: particle id " << id << ", h = " << h;
+    } else {
+        msg << "none on this rank";
+    }
+    msg << ", target hydro.neighbours = " << neighbours
         << "); raise hydro.h_max_iterations or hydro.h_tolerance";
     throw BadStateError(msg.str());
 }
@@ -82,6 +88,7 @@ template <int Dim>
 //! Runs the pass `make_pass(state)` over `rows` until every h has converged. `ghosts` are the
 //! fields the pass reads from ghosts. A widening rebuilds the list without reordering, so
 //! `rows` stay valid; `make_pass` is called again after it because Views may be reallocated.
+//! Every decision to iterate is taken on global counts: each rank runs the same passes.
 template <int Dim, class MakePass>
 void solveSmoothingLengths(HydroDriver<Dim>& driver, const IndexView<>& rows,
                            const MakePass& make_pass, FieldMask ghosts, int max_iterations,
@@ -96,7 +103,7 @@ void solveSmoothingLengths(HydroDriver<Dim>& driver, const IndexView<>& rows,
 
     IndexView<> pending = rows;
     int iterations = 0;
-    for (int widenings = 0; pending.extent(0) > 0; ++widenings) {
+    for (int widenings = 0; driver.globalCount(pending.extent(0)) > 0; ++widenings) {
         Impl::setHLimits(driver, state.h_limit);
         const auto pass = make_pass(state);
         driver.pass(label, ghosts, pass, pending);
@@ -108,19 +115,19 @@ void solveSmoothingLengths(HydroDriver<Dim>& driver, const IndexView<>& rows,
                 Impl::rowsWithStatus(pending, state.status, kernels::HStatus::Iterating);
             if (iterations > max_iterations)
                 Impl::failToConverge(driver, pending, iterations, neighbours);
-            if (wider.extent(0) > 0) {
+            if (driver.globalCount(wider.extent(0)) > 0) {
                 // Widen: a rebuild for the current h grows the radius by the skin.
                 pending = Impl::gatherRows(pending, wider, iterating);
                 break;
             }
-            if (iterating.extent(0) == 0) {
+            if (driver.globalCount(iterating.extent(0)) == 0) {
                 pending = IndexView<>();
                 break;
             }
             pending = Impl::gatherRows(pending, iterating, IndexView<>());
             driver.pass(label, FieldMask(), pass, pending);
         }
-        if (pending.extent(0) == 0)
+        if (driver.globalCount(pending.extent(0)) == 0)
             break;
         if (widenings > 30)
             Impl::failToConverge(driver, pending, iterations, neighbours);

@@ -28,8 +28,18 @@ struct ExchangesReactions<Scheme, std::void_t<decltype(Scheme::exchanges_reactio
 
 //! Counters of the last step, for the progress line and the closing report.
 struct StepReport {
-    Index active = 0; //!< particles updated
-    int woken = 0;    //!< particles woken by the limiter
+    long long active = 0;        //!< particles updated on this rank
+    long long active_global = 0; //!< particles updated on all ranks
+    long long woken = 0;         //!< particles woken by the limiter, all ranks
+};
+
+//! What a restart file keeps of the time loop (the particles keep their own step bins).
+struct TimeLoopState {
+    double segment_begin = 0.0;  //!< simulated time at tick 0 of the current segment
+    double segment_length = 0.0; //!< simulated time of the segment's 2^30 ticks
+    int ti_now = 0;              //!< current tick
+    int max_ticks = 0;           //!< longest step in ticks
+    long steps = 0;              //!< steps taken
 };
 
 //! The time loop's state and step for scheme `Scheme` on `driver`'s particles.
@@ -89,6 +99,7 @@ public:
             "billow::KickDriftKick::nextTime", Kokkos::RangePolicy<ExecSpace>(0, p.nLocal()),
             KOKKOS_LAMBDA(const Index i, int& m) { m = step_end(i) < m ? step_end(i) : m; },
             Kokkos::Min<int>(ti_next));
+        ti_next = static_cast<int>(_driver.globalMin(ti_next)); // ints below 2^31 are exact
         drift((ti_next - _ti_now) * _line.tick());
         _ti_now = ti_next;
         ++_steps;
@@ -100,7 +111,8 @@ public:
         const auto active = selectIndices(
             "billow::KickDriftKick::active", p.nLocal(),
             KOKKOS_LAMBDA(const Index i) { return end_now(i) == ti_now; });
-        _report.active = static_cast<Index>(active.extent(0));
+        _report.active = static_cast<long long>(active.extent(0));
+        _report.active_global = _driver.globalCount(active.extent(0));
         _scheme.density(_driver, active, _line, _ti_now);
         _scheme.thermodynamics(_driver, active);
         _scheme.force(_driver, active, _line);
@@ -129,9 +141,9 @@ public:
             const auto inactive = selectIndices(
                 "billow::KickDriftKick::inactive", p.nLocal(),
                 KOKKOS_LAMBDA(const Index i) { return begin_now(i) != ti_now; });
-            if (inactive.extent(0) > 0)
-                _report.woken =
-                    _scheme.wakeUp(_driver, inactive, _line, _ti_now, _time.wake_up_factor);
+            if (_driver.globalCount(inactive.extent(0)) > 0)
+                _report.woken = _driver.globalCount(
+                    _scheme.wakeUp(_driver, inactive, _line, _ti_now, _time.wake_up_factor));
         }
         return false;
     }
@@ -142,6 +154,18 @@ public:
     long steps() const { return _steps; }
     //! Counters of the last step.
     const StepReport& report() const { return _report; }
+    //! The state a restart file keeps.
+    TimeLoopState state() const { return {_line.begin, _line.length, _ti_now, _max_ticks, _steps}; }
+    //! Continues from a restart file's state: the particles' fields (forces, step bins) come
+    //! with them, so the first segment's set-up is not repeated.
+    void restore(const TimeLoopState& s) {
+        _line.begin = s.segment_begin;
+        _line.length = s.segment_length;
+        _ti_now = s.ti_now;
+        _max_ticks = s.max_ticks;
+        _steps = s.steps;
+        _started = true;
+    }
 
     // The phases below are public only because CUDA's extended lambdas may not live in
     // private member functions.
@@ -223,6 +247,7 @@ public:
                 m = L < m ? L : m;
             },
             Kokkos::Min<int>(shortest));
+        shortest = static_cast<int>(_driver.globalMin(shortest));
         if (shortest == 0)
             collapse(rows);
         if (_time.step_mode == "global")
@@ -262,16 +287,22 @@ public:
     //! Whether the scheme answers each flux evaluation with reactions (MFM).
     static constexpr bool exchangesReactions() { return Impl::ExchangesReactions<Scheme>::value; }
 
-    //! Throws BadStateError naming the first bad particle of `rows`.
+    //! Throws BadStateError naming the first bad particle of `rows`, on every rank if any
+    //! rank has one (so that all go on to write the failure snapshot together).
     void check(const IndexView<>& rows) const {
         const auto [i, field] = _scheme.firstBadState(_driver, rows);
-        if (i < 0)
+        if (_driver.globalCount(i < 0 ? 0 : 1) == 0)
             return;
-        ParticleId id = 0;
-        Kokkos::deep_copy(id, Kokkos::subview(_driver.particles().id, i));
         std::ostringstream msg;
-        msg << "billow: particle id " << id << " has a bad " << field << " (NaN, infinite or "
-            << "out of range) at step " << _steps << ", t = " << time();
+        if (i >= 0) {
+            ParticleId id = 0;
+            Kokkos::deep_copy(id, Kokkos::subview(_driver.particles().id, i));
+            msg << "billow: particle id " << id << " has a bad " << field << " (NaN, infinite "
+                << "or out of range) at step " << _steps << ", t = " << time();
+        } else {
+            msg << "billow: a particle on another rank has a bad state at step " << _steps
+                << ", t = " << time();
+        }
         throw BadStateError(msg.str());
     }
 
@@ -287,6 +318,7 @@ public:
                 m = dt_limit(rows(k)) < m ? dt_limit(rows(k)) : m;
             },
             Kokkos::Min<double>(dt_min));
+        dt_min = _driver.globalMin(dt_min);
         std::ostringstream msg;
         msg << "billow: the time step collapsed to " << dt_min << " at t = " << time() << ", step "
             << _steps << ": below 2^-30 of the output interval " << _line.length;

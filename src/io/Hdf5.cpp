@@ -73,6 +73,40 @@ void writeDataset(hid_t group, const std::string& name, const long long* data, s
           name);
 }
 
+void writeText(hid_t group, const std::string& name, const std::string& text) {
+    const hsize_t n = text.size();
+    Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+    Handle set(H5Dcreate2(group, name.c_str(), H5T_NATIVE_CHAR, space.id(), H5P_DEFAULT,
+                          H5P_DEFAULT, H5P_DEFAULT),
+               H5Dclose);
+    check(set.valid()
+              ? H5Dwrite(set.id(), H5T_NATIVE_CHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data())
+              : -1,
+          name);
+}
+
+bool readText(hid_t group, const std::string& name, std::string& text) {
+    const auto shape = datasetShape(group, name);
+    if (shape.size() != 1)
+        return false;
+    text.assign(shape[0], '\0');
+    return shape[0] == 0 || readDataset(group, name, H5T_NATIVE_CHAR, text.data());
+}
+
+bool readStringAttribute(hid_t obj, const std::string& name, std::string& value) {
+    if (!exists(obj, name, true))
+        return false;
+    Handle attr(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose);
+    Handle type(H5Aget_type(attr.id()), H5Tclose);
+    if (!attr.valid() || H5Tget_class(type.id()) != H5T_STRING || H5Tis_variable_str(type.id()))
+        return false;
+    std::string buffer(H5Tget_size(type.id()), '\0');
+    if (H5Aread(attr.id(), type.id(), buffer.data()) < 0)
+        return false;
+    value = buffer.substr(0, buffer.find('\0'));
+    return true;
+}
+
 bool exists(hid_t obj, const std::string& name, bool attribute) {
     if (attribute)
         return H5Aexists(obj, name.c_str()) > 0;

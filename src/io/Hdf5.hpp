@@ -59,6 +59,13 @@ void writeDataset(hid_t group, const std::string& name, const double* data, std:
 //! Writes an N dataset of 64-bit integers.
 void writeDataset(hid_t group, const std::string& name, const long long* data, std::size_t rows);
 
+//! Writes `text` as a 1-D dataset of chars (no 64 KiB limit, unlike an attribute).
+void writeText(hid_t group, const std::string& name, const std::string& text);
+//! Reads a dataset written by writeText; false if it is missing or unreadable.
+bool readText(hid_t group, const std::string& name, std::string& text);
+//! Reads a fixed-length string attribute; false if it is missing or not a string.
+bool readStringAttribute(hid_t obj, const std::string& name, std::string& value);
+
 //! Whether `name` exists under `obj` (a link or an attribute, per `attribute`).
 bool exists(hid_t obj, const std::string& name, bool attribute = false);
 //! Reads a numeric attribute as doubles (any stored numeric type); empty on failure.

@@ -272,6 +272,19 @@ OutputParams OutputParams::read(Deck& deck) {
     if (p.diagnostics_every < 1)
         r.fail("diagnostics_every", "an integer >= 1");
     p.progress = r.choice("progress", p.progress, {"auto", "always", "never"});
+    p.checkpoint_every = r.get("checkpoint_every", p.checkpoint_every);
+    if (!(p.checkpoint_every >= 0.0))
+        r.fail("checkpoint_every", "wall-clock seconds >= 0 (0: no periodic restart files)");
+    r.finish();
+    return p;
+}
+
+ParallelParams ParallelParams::read(Deck& deck) {
+    ParallelParams p;
+    SectionReader r(deck, "parallel");
+    p.imbalance = r.get("imbalance", p.imbalance);
+    if (!(p.imbalance >= 1.0))
+        r.fail("imbalance", "a number >= 1 (the heaviest rank's work over the mean)");
     r.finish();
     return p;
 }
@@ -279,7 +292,7 @@ OutputParams OutputParams::read(Deck& deck) {
 RunConfig RunConfig::read(Deck& deck) {
     static const std::vector<std::string> sections{
         "scene", "hydro",  "viscosity", "conductivity", "mfm", "units", "physical_viscosity",
-        "time",  "output", "analysis"};
+        "time",  "output", "analysis",  "parallel"};
     for (const auto& entry : deck.root()) {
         if (!entry.first.IsScalar())
             throw InputError(deck.where(entry.first) + "section names must be plain names");
@@ -290,7 +303,7 @@ RunConfig RunConfig::read(Deck& deck) {
         if (!known)
             throw InputError(deck.where(entry.first) + "unknown section '" + name +
                              "'; allowed: scene | hydro | viscosity | conductivity | mfm | units | "
-                             "physical_viscosity | time | output | analysis");
+                             "physical_viscosity | time | output | analysis | parallel");
     }
     RunConfig c;
     c.scene = SceneParams::read(deck);
@@ -303,6 +316,7 @@ RunConfig RunConfig::read(Deck& deck) {
     c.analysis = AnalysisParams::read(deck);
     c.time = TimeParams::read(deck);
     c.output = OutputParams::read(deck);
+    c.parallel = ParallelParams::read(deck);
     return c;
 }
 

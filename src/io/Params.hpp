@@ -140,13 +140,22 @@ struct TimeParams {
 
 //! `output:` where and how often results are written.
 struct OutputParams {
-    std::string directory = "out"; //!< output directory
-    double snapshot_every = 0.0;   //!< time between snapshots (0: first and last only)
-    int diagnostics_every = 1;     //!< steps between diagnostics rows
-    std::string progress = "auto"; //!< progress line: auto | always | never
+    std::string directory = "out";    //!< output directory
+    double snapshot_every = 0.0;      //!< time between snapshots (0: first and last only)
+    int diagnostics_every = 1;        //!< steps between diagnostics rows
+    std::string progress = "auto";    //!< progress line: auto | always | never
+    double checkpoint_every = 3600.0; //!< wall-clock seconds between restart files (0: none)
 
     //! Reads `output`.
     static OutputParams read(Deck& deck);
+};
+
+//! `parallel:` how the ranks share the work (MPI; ignored on one rank).
+struct ParallelParams {
+    double imbalance = 1.1; //!< bisect the domains again when max work / mean work exceeds this
+
+    //! Reads `parallel`.
+    static ParallelParams read(Deck& deck);
 };
 
 //! All sections of a deck.
@@ -161,6 +170,7 @@ struct RunConfig {
     AnalysisParams analysis;                    //!< analysis section
     TimeParams time;                            //!< time section
     OutputParams output;                        //!< output section
+    ParallelParams parallel;                    //!< parallel section
 
     //! Reads every section; rejects unknown sections and keys.
     static RunConfig read(Deck& deck);

@@ -82,6 +82,11 @@ void writeSnapshot(const std::string& path, const ParticleData& particles,
         params.emplace_back("yaml", meta.deck_yaml);
         writeStrings(file.id(), "Parameters", params);
         writeStrings(file.id(), "Code", meta.code);
+        if (!meta.restart.empty()) {
+            writeStrings(file.id(), "Restart", meta.restart);
+            h5::Handle restart(H5Gopen2(file.id(), "Restart", H5P_DEFAULT), H5Gclose);
+            h5::writeText(restart.id(), "Diagnostics", meta.restart_diagnostics);
+        }
     });
 }
 

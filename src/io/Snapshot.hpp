@@ -14,6 +14,10 @@ struct SnapshotMeta {
     std::string deck_yaml;                                   //!< resolved deck as YAML text
     std::vector<std::pair<std::string, std::string>> params; //!< flattened "section.key" values
     std::vector<std::pair<std::string, std::string>> code;   //!< /Code attributes
+    //! A restart file's /Restart attributes (the time loop's state as text, exact for
+    //! doubles); empty for a snapshot. docs/parallel.md lists them.
+    std::vector<std::pair<std::string, std::string>> restart;
+    std::string restart_diagnostics; //!< diagnostics.csv rows so far (/Restart/Diagnostics)
 };
 
 //! Writes `particles` to `path` atomically (temporary name, then rename).

@@ -17,15 +17,18 @@ template <class Mem = MemSpace>
 struct CellSortResult {
     Kokkos::View<Index*, Mem>
         cell_offsets; //!< size cells+1; cell c holds sorted[offsets(c), offsets(c+1))
-    Kokkos::View<Index*, Mem> sorted;  //!< particle indices in cell order, increasing inside a cell
+    Kokkos::View<Index*, Mem> sorted;  //!< particle indices in cell order (see cellSort)
     Kokkos::View<Index*, Mem> cell_of; //!< cell of each particle
 };
 
-//! Sorts the first `n` positions of `x` into the cells of `grid`.
+//! Sorts the first `n` positions of `x` into the cells of `grid`. Inside a cell particles are
+//! ordered by `key` (then index) when a key is given, else by index: keyed by particle ID, the
+//! order depends only on where particles are, not on how they are numbered on this rank.
 template <int Dim, class Space = ExecSpace>
 CellSortResult<typename Space::memory_space>
 cellSort(const Kokkos::View<double* [Dim], typename Space::memory_space>& x, Index n,
-         const CellGrid<Dim>& grid) {
+         const CellGrid<Dim>& grid,
+         const Kokkos::View<const ParticleId*, typename Space::memory_space>& key = {}) {
     using Mem = typename Space::memory_space;
     const int n_cells = grid.count();
     CellSortResult<Mem> r;
@@ -56,14 +59,19 @@ cellSort(const Kokkos::View<double* [Dim], typename Space::memory_space>& x, Ind
         "billow::CellSort::order", Kokkos::RangePolicy<Space>(0, n_cells),
         KOKKOS_LAMBDA(const int c) {
             // Insertion sort: cells hold tens to a few hundred particles.
+            const bool keyed = key.extent(0) > 0;
             for (Index k = offsets(c) + 1; k < offsets(c + 1); ++k) {
-                const Index key = sorted(k);
+                const Index moving = sorted(k);
+                const ParticleId moving_key = keyed ? key(moving) : 0;
                 Index m = k - 1;
-                while (m >= offsets(c) && sorted(m) > key) {
+                while (m >= offsets(c) &&
+                       (keyed ? key(sorted(m)) > moving_key ||
+                                    (key(sorted(m)) == moving_key && sorted(m) > moving)
+                              : sorted(m) > moving)) {
                     sorted(m + 1) = sorted(m);
                     --m;
                 }
-                sorted(m + 1) = key;
+                sorted(m + 1) = moving;
             }
         });
     Space().fence();

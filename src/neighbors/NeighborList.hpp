@@ -85,14 +85,17 @@ forEachNeighbor(const Index i, const XView& x, const RView& radius, const XView&
 
 //! Builds the neighbour list of particles [0, n_query) against [0, n_total) of `x`.
 //! `radius` holds the search radius of all n_total particles; the grid must be made for the
-//! largest of them (CellGrid::make's `radius`).
+//! largest of them (CellGrid::make's `radius`). With particle IDs `ids`, each row is ordered by
+//! stencil cell then ID: the same on every rank count, given the same grid, so the gather
+//! sums are the same bits however the particles are distributed.
 template <int Dim, class Space = ExecSpace>
 NeighborList<Space>
 buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
                   const Kokkos::View<double*, typename Space::memory_space>& radius, Index n_query,
-                  Index n_total, const CellGrid<Dim>& grid, NeighborCriterion criterion) {
+                  Index n_total, const CellGrid<Dim>& grid, NeighborCriterion criterion,
+                  const Kokkos::View<const ParticleId*, typename Space::memory_space>& ids = {}) {
     using Mem = typename Space::memory_space;
-    const auto cells = cellSort<Dim, Space>(x, n_total, grid);
+    const auto cells = cellSort<Dim, Space>(x, n_total, grid, ids);
     const auto cell_offsets = cells.cell_offsets;
     const auto sorted = cells.sorted;
     Kokkos::View<double* [Dim], Mem> xs(

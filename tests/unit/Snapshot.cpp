@@ -47,7 +47,10 @@ TEST(Snapshot, RoundTripsThroughTheICReader) {
     for (int dim = 1; dim <= 3; ++dim) {
         const auto path = (tempDir() / ("round" + std::to_string(dim) + ".hdf5")).string();
         const auto written = sample(dim, 17);
-        io::writeSnapshot(path, written, {"a: 1\n", {{"hydro.kernel", "wendland_c6"}}, {}});
+        io::SnapshotMeta meta;
+        meta.deck_yaml = "a: 1\n";
+        meta.params = {{"hydro.kernel", "wendland_c6"}};
+        io::writeSnapshot(path, written, meta);
         const auto read = io::readInitialConditions(path, dim);
         EXPECT_EQ(read.box, written.box);
         EXPECT_EQ(read.time, written.time);

@@ -21,6 +21,7 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace billow {
 
@@ -306,6 +307,14 @@ public:
     void predict(HydroDriver<dim>& driver, const IndexView<>& all, double dt) const {
         predictDensityAndH(driver, all, dt);
         thermodynamics(driver, all);
+    }
+
+    //! Counters a restart file keeps: the flux evaluations so far (they tag which particles an
+    //! evaluation covered).
+    std::vector<long long> restartState() const { return {_evaluation}; }
+    //! Sets the counters of restartState().
+    void restoreState(const std::vector<long long>& s) {
+        _evaluation = s.empty() ? 0 : static_cast<int>(s[0]);
     }
 
     //! Index of the first particle in `rows` in a bad state and the field's name; -1 if none.

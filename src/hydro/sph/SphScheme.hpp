@@ -20,6 +20,7 @@
 
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace billow {
 
@@ -239,6 +240,11 @@ public:
                                                 const IndexView<>& rows) const {
         return firstBadParticle(driver.particles(), rows, thermalField());
     }
+
+    //! Counters a restart file keeps: none (SPH's state is all in the particles).
+    std::vector<long long> restartState() const { return {}; }
+    //! Sets the counters of restartState().
+    void restoreState(const std::vector<long long>&) {}
 
 private:
     kernels::SphParams _params;
