@@ -56,14 +56,23 @@ Communicator::Communicator(bool use_mpi) {
 }
 
 void Communicator::initialise(int& argc, char**& argv) {
+    // Started without an MPI launcher: one rank, and no MPI library state (a singleton
+    // MPI_Init costs start-up time and leaves allocations that leak checkers report).
+    bool launched = false;
+    for (const char* name :
+         {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE", "MPI_LOCALNRANKS"})
+        launched = launched || std::getenv(name) != nullptr;
+    if (!launched)
+        return;
     int provided = 0;
     MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
 }
 
 void Communicator::finalise() {
-    int finalised = 0;
+    int initialised = 0, finalised = 0;
+    MPI_Initialized(&initialised);
     MPI_Finalized(&finalised);
-    if (!finalised)
+    if (initialised && !finalised)
         MPI_Finalize();
 }
 

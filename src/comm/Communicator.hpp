@@ -14,8 +14,9 @@ namespace billow {
 //! A communicator over all ranks of the run.
 class Communicator {
 public:
-    //! Starts MPI (threads funnelled: only the main thread calls it) when the program was
-    //! started by mpirun or links MPI anyway; call first thing in main.
+    //! Starts MPI (threads funnelled: only the main thread calls it) when an MPI launcher
+    //! (mpirun, mpiexec, srun) started the program; otherwise the run is one rank without
+    //! MPI. Call first thing in main.
     static void initialise(int& argc, char**& argv);
     //! Ends MPI; call last thing in main.
     static void finalise();
