@@ -17,7 +17,13 @@ option(BILLOW_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
 
 find_package(Kokkos 3.4 REQUIRED)
 find_package(MPI REQUIRED COMPONENTS C)
+# Snapshots are written collectively through MPI-IO: parallel HDF5 (libhdf5-openmpi-dev).
+set(HDF5_PREFER_PARALLEL TRUE)
 find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "billow writes snapshots with parallel HDF5, but the HDF5 found "
+                      "(${HDF5_C_INCLUDE_DIRS}) is a serial build; install libhdf5-openmpi-dev")
+endif()
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
@@ -146,6 +152,7 @@ list(APPEND BILLOW_INSTANTIATIONS ${registry})
 # billow::core: memory, neighbours, halo, I/O, scenes, the driver (when, where, which pairs).
 add_library(billow_core STATIC
   src/core/ParticleSet.cpp
+  src/comm/AgreeOnError.cpp
   src/comm/Communicator.cpp
   src/comm/Decomposition.cpp
   src/comm/GatherParticles.cpp

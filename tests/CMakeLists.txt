@@ -68,12 +68,20 @@ find_program(BILLOW_MPIEXEC NAMES mpirun mpiexec)
 if(BILLOW_MPIEXEC)
   set(BILLOW_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
       OMP_PROC_BIND=false)
-  add_executable(billow_mpi_tests mpi/MpiMain.cpp mpi/HaloNeighbours.cpp)
+  add_executable(billow_mpi_tests mpi/MpiMain.cpp mpi/HaloNeighbours.cpp mpi/ParallelFiles.cpp)
   target_link_libraries(billow_mpi_tests PRIVATE billow_validation_support GTest::gtest)
+  set(BILLOW_MPI_FILES_DIR ${CMAKE_CURRENT_BINARY_DIR}/mpi_files)
+  file(MAKE_DIRECTORY ${BILLOW_MPI_FILES_DIR})
+  set(BILLOW_MPI_GTESTS)
   foreach(ranks 1 2 3 4)
     add_test(NAME mpi.halo.${ranks}
              COMMAND ${BILLOW_MPIEXEC} -n ${ranks} --oversubscribe --bind-to none
-                     $<TARGET_FILE:billow_mpi_tests>)
+                     $<TARGET_FILE:billow_mpi_tests> --gtest_filter=-ParallelFiles.*)
+    add_test(NAME mpi.files.${ranks}
+             COMMAND ${BILLOW_MPIEXEC} -n ${ranks} --oversubscribe --bind-to none
+                     $<TARGET_FILE:billow_mpi_tests> --gtest_filter=ParallelFiles.*
+             WORKING_DIRECTORY ${BILLOW_MPI_FILES_DIR})
+    list(APPEND BILLOW_MPI_GTESTS mpi.halo.${ranks} mpi.files.${ranks})
   endforeach()
   add_test(NAME mpi.ranks
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/ranks.sh $<TARGET_FILE:billow>
@@ -81,7 +89,8 @@ if(BILLOW_MPIEXEC)
   add_test(NAME mpi.restart
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/restart.sh $<TARGET_FILE:billow>
                    ${BILLOW_MPIEXEC})
-  set_tests_properties(mpi.halo.1 mpi.halo.2 mpi.halo.3 mpi.halo.4 mpi.ranks mpi.restart
+  set_tests_properties(${BILLOW_MPI_GTESTS} mpi.ranks mpi.restart
                        PROPERTIES
-                       LABELS mpi ENVIRONMENT "${BILLOW_MPI_ENV}" RUN_SERIAL TRUE)
+                       LABELS mpi ENVIRONMENT "${BILLOW_MPI_ENV}" RUN_SERIAL TRUE
+                       TIMEOUT 600) # a rank failing alone can leave the others waiting
 endif()

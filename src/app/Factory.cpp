@@ -2,6 +2,8 @@
 #include "app/Factory.hpp"
 
 #include "app/Registry.hpp"
+#include "comm/AgreeOnError.hpp"
+#include "comm/GatherParticles.hpp"
 #include "core/Fields.hpp"
 #include "core/Types.hpp"
 #include "io/InitialConditions.hpp"
@@ -38,17 +40,12 @@ void reconcileBox(io::RunConfig& config, io::ParticleData& ics, const io::Deck& 
     ics.box = scene.box;
 }
 
+// This rank's part of the ICs (`ics`), wrapped into a periodic box.
 void placeInBox(io::ParticleData& ics, const io::SceneParams& scene, const std::string& source) {
     if (ics.size() > static_cast<std::size_t>(std::numeric_limits<Index>::max() / 4))
         throw InputError(source + ": " + std::to_string(ics.size()) +
                          " particles exceed what one rank indexes (" +
                          std::to_string(std::numeric_limits<Index>::max() / 4) + ")");
-    std::vector<std::int64_t> ids = ics.ids;
-    std::sort(ids.begin(), ids.end());
-    const auto dup = std::adjacent_find(ids.begin(), ids.end());
-    if (dup != ids.end())
-        throw InputError(source + ": ParticleIDs are not unique (" + std::to_string(*dup) +
-                         " appears twice)");
     if (!scene.periodic)
         return;
     for (std::size_t k = 0; k < ics.size(); ++k)
@@ -65,18 +62,25 @@ void placeInBox(io::ParticleData& ics, const io::SceneParams& scene, const std::
 
 io::ParticleData loadInitialConditions(io::Deck& deck, io::RunConfig& config) {
     const auto& scene = config.scene;
+    // Each rank holds its share: read in parallel, or generated whole and sliced.
+    const Communicator& comm = Communicator::world();
     io::ParticleData ics;
     std::string source;
     if (!scene.ic_file.empty()) {
-        ics = io::readInitialConditions(scene.ic_file, scene.dimension);
+        ics = io::readInitialConditions(scene.ic_file, scene.dimension, comm);
         source = scene.ic_file;
     } else {
-        ics = scenes::generate(deck, scene, config.units);
+        ics = rankShare(scenes::generate(deck, scene, config.units), comm);
         source = deck.name() + " (generator " + scene.generator + ")";
     }
     reconcileBox(config, ics, deck);
-    placeInBox(ics, config.scene, source);
-    io::validateParticles(ics, source);
+    agreeOnInputError(comm, [&] {
+        placeInBox(ics, config.scene, source);
+        io::validateParticles(ics, source);
+    });
+    if (const auto dup = duplicateId(ics.ids, comm))
+        throw InputError(source + ": ParticleIDs are not unique (" + std::to_string(*dup) +
+                         " appears twice)");
     // A run from a snapshot continues at the snapshot's time unless the deck says otherwise.
     auto& time = config.time;
     if (!time.begin_given && !scene.ic_file.empty()) {
@@ -137,11 +141,18 @@ PreparedRun prepareRestart(const std::string& path, const std::vector<std::strin
         fields.push_back(nameOf(static_cast<Field>(k)));
     fields.push_back("ListPositions");
     fields.push_back("ListSmoothingLength");
-    const io::ParticleData all = io::readSnapshot(path, run.config.scene.dimension, fields);
-    if (!std::is_sorted(all.ids.begin(), all.ids.end()))
+    // Each rank reads its share of the rows; restore() sends every particle to its owner.
+    const Communicator& comm = Communicator::world();
+    const io::ParticleData share = io::readSnapshot(path, run.config.scene.dimension, fields, comm);
+    const auto lasts = comm.allGather(share.ids.empty() ? std::numeric_limits<long long>::min()
+                                                        : share.ids.back());
+    bool sorted = std::is_sorted(share.ids.begin(), share.ids.end());
+    for (int r = 0; r < comm.rank() && !share.ids.empty(); ++r)
+        sorted = sorted && lasts[r] < share.ids.front();
+    if (comm.min(sorted ? 1.0 : 0.0) < 1.0)
         throw InputError(path + ": ParticleIDs are not sorted; not a restart file billow wrote");
-    run.sim = makeSimulation(run.config, deck, all);
-    run.sim->restore(all, state, path);
+    run.sim = makeSimulation(run.config, deck, share);
+    run.sim->restore(share, state, path);
     return run;
 }
 

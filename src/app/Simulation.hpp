@@ -59,7 +59,7 @@ public:
     }
 
     int run() override;
-    void restore(const io::ParticleData& all, const io::RestartState& state,
+    void restore(const io::ParticleData& share, const io::RestartState& state,
                  const std::string& path) override;
 
 private:
@@ -77,10 +77,9 @@ private:
         for (int d = 0; d < Dim; ++d)
             volume *= ics.box[d];
         const double h =
-            Scheme::KernelType::hForNeighbours(config.hydro.neighbours, ics.size() / volume);
-        // Each rank starts from a slice; the first list build moves particles to their owners.
-        const Communicator& comm = Communicator::world();
-        return particlesFromHost<Dim>(comm.size() > 1 ? rankShare(ics, comm) : ics, fields, h);
+            Scheme::KernelType::hForNeighbours(config.hydro.neighbours, ics.globalSize() / volume);
+        // Each rank starts from its share; the first list build moves particles to their owners.
+        return particlesFromHost<Dim>(ics, fields, h);
     }
 
     // The periodic halo only holds images within one box length: fail before any output when
@@ -175,14 +174,17 @@ void Simulation<Scheme>::writeSnapshot(double t, const std::string& name) {
     const io::SnapshotMeta meta = snapshotMeta();
     const auto path = std::filesystem::path(_config.output.directory) /
                       (name.empty() ? io::snapshotName(_snapshot_index++) : name);
-    const io::ParticleData host = _driver.toHost(t); // all particles, on rank 0
-    if (!_driver.comm().root())
-        return;
-    io::writeSnapshot(path.string(), host, meta);
-    // The KHI diagnostics of every regular snapshot (not of a failure's last state).
+    // One collective write of each rank's block of the ID order.
+    const io::ParticleData block = orderById(_driver.toHost(t), _driver.comm());
+    io::writeSnapshot(path.string(), block, meta, _driver.comm());
+    // The KHI diagnostics of every regular snapshot (not of a failure's last state) need all
+    // particles, on rank 0.
     if (_khi && name.empty()) {
-        _khi->add(host, path.string());
-        _khi->write(_config.output.directory);
+        const io::ParticleData all = gatherParticles(block, _driver.comm());
+        if (_driver.comm().root()) {
+            _khi->add(all, path.string());
+            _khi->write(_config.output.directory);
+        }
     }
 }
 
@@ -212,17 +214,14 @@ void Simulation<Scheme>::writeCheckpoint(double t, long step) {
     for (std::size_t k = 0; k < counters.size(); ++k)
         meta.restart.emplace_back("SchemeCounter" + std::to_string(k), std::to_string(counters[k]));
     meta.restart_diagnostics = _diagnostics;
-    const io::ParticleData host = _driver.toHost(t, true);
-    if (_driver.comm().root())
-        io::writeSnapshot(
-            (std::filesystem::path(_config.output.directory) / "restart.hdf5").string(), host,
-            meta);
+    io::writeSnapshot((std::filesystem::path(_config.output.directory) / "restart.hdf5").string(),
+                      orderById(_driver.toHost(t, true), _driver.comm()), meta, _driver.comm());
 }
 
 template <class Scheme>
-void Simulation<Scheme>::restore(const io::ParticleData& all, const io::RestartState& state,
+void Simulation<Scheme>::restore(const io::ParticleData& share, const io::RestartState& state,
                                  const std::string& path) {
-    _driver.restore(all, path);
+    _driver.restore(share, path);
     TimeLoopState loop;
     loop.segment_begin = state.number(path, "SegmentBegin");
     loop.segment_length = state.number(path, "SegmentLength");
@@ -373,6 +372,10 @@ int Simulation<Scheme>::run() {
     const double resident = static_cast<double>(comm.sum(_driver.residentBytes()));
     const double peak = static_cast<double>(comm.sum(peakResidentBytes()));
     step_seconds = comm.max(step_seconds); // the slowest rank sets the pace
+    const auto ghost_rows =
+        static_cast<double>(comm.sum(static_cast<long long>(_driver.ghostRowsReceived())));
+    const auto ghost_rows_full =
+        static_cast<double>(comm.sum(static_cast<long long>(_driver.ghostRowsOfFullExchanges())));
     if (!root)
         return 0;
     if (!check.empty())
@@ -384,6 +387,10 @@ int Simulation<Scheme>::run() {
                 "and lists, peak RSS %.0f bytes/particle\n",
                 step_seconds, step, updates, step_seconds > 0.0 ? updates / step_seconds : 0.0,
                 comm.size(), ExecSpace().concurrency(), resident / n, peak / n);
+    if (comm.size() > 1)
+        std::printf("billow: halo: %.6g ghost rows received (one per ghost and field), %.3g of "
+                    "what exchanging every ghost at every pass would move\n",
+                    ghost_rows, ghost_rows_full > 0.0 ? ghost_rows / ghost_rows_full : 0.0);
     return 0;
 }
 

@@ -18,9 +18,9 @@ public:
     virtual int run() = 0;
     //! One line describing the compiled configuration (scheme, kernel, dimension, N).
     virtual std::string describe() const = 0;
-    //! Continues from the restart file `path`: `all` is its particle data (every particle,
-    //! sorted by ID), `state` the time loop's. Call before run(). Collective.
-    virtual void restore(const io::ParticleData& all, const io::RestartState& state,
+    //! Continues from the restart file `path`: `share` is this rank's share of its rows (sorted
+    //! by ID, ascending across ranks), `state` the time loop's. Call before run(). Collective.
+    virtual void restore(const io::ParticleData& share, const io::RestartState& state,
                          const std::string& path) = 0;
 };
 

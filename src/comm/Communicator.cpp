@@ -168,13 +168,25 @@ std::vector<char> Communicator::gatherToRoot(const std::vector<char>& bytes) con
         return bytes;
     const std::vector<long long> sizes = allGather(static_cast<long long>(bytes.size()));
     std::vector<std::size_t> counts(sizes.begin(), sizes.end());
-    // Snapshots are gathered whole on rank 0 (docs/parallel.md).
-    const auto c = asInts(counts, "a snapshot this large needs collective HDF5 output, which "
-                                  "billow does not have yet");
+    // Only the KHI diagnostics gather all particles on rank 0 (docs/parallel.md).
+    const auto c = asInts(counts, "analysis.khi gathers every particle on rank 0, which "
+                                  "this many particles exceed; set analysis.khi: false and "
+                                  "run billow analyse on the snapshots");
     const auto o = offsetsOf(c);
     std::vector<char> out(_rank == 0 ? static_cast<std::size_t>(o.back() + c.back()) : 0);
     MPI_Gatherv(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, out.data(), c.data(),
                 o.data(), MPI_BYTE, 0, MPI_COMM_WORLD);
+    return out;
+}
+
+std::vector<char> Communicator::broadcast(const std::vector<char>& bytes) const {
+    if (!_mpi || _size == 1)
+        return bytes;
+    long long n = static_cast<long long>(bytes.size());
+    MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+    std::vector<char> out = _rank == 0 ? bytes : std::vector<char>(static_cast<std::size_t>(n));
+    asInts({out.size()}, "a broadcast this large is not supported");
+    MPI_Bcast(out.data(), static_cast<int>(n), MPI_BYTE, 0, MPI_COMM_WORLD);
     return out;
 }
 

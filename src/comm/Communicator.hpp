@@ -1,9 +1,9 @@
 //! \brief The ranks of a run: MPI_COMM_WORLD when MPI is initialised, else one rank.
 //!
 //! The only place that calls MPI (with Halo.cpp and Migrate.cpp, which move particle data
-//! through it). Every method is collective: all ranks call it in the same order. Without MPI
-//! (unit tests, tools) each collective returns its own input, so single-rank code takes the same
-//! path with no communication.
+//! through it, and io/Hdf5.cpp, which opens parallel files on MPI_COMM_WORLD). Every method is
+//! collective: all ranks call it in the same order. Without MPI (unit tests, tools) each collective
+//! returns its own input, so single-rank code takes the same path with no communication.
 #pragma once
 
 #include <cstddef>
@@ -33,6 +33,8 @@ public:
     int size() const { return _size; }
     //! Whether this is rank 0 (which prints and writes files).
     bool root() const { return _rank == 0; }
+    //! Whether the ranks are MPI_COMM_WORLD (parallel HDF5 files open through MPI-IO on it).
+    bool usesMpi() const { return _mpi; }
 
     //! Global minimum, maximum and sum (exact: integer or order-free reductions).
     double min(double value) const;
@@ -58,6 +60,8 @@ public:
     std::vector<std::size_t> exchangeCounts(const std::vector<std::size_t>& send_counts) const;
     //! Concatenation over ranks (in rank order) of each rank's `bytes`, on rank 0 only.
     std::vector<char> gatherToRoot(const std::vector<char>& bytes) const;
+    //! Rank 0's `bytes` on every rank.
+    std::vector<char> broadcast(const std::vector<char>& bytes) const;
     //! Stops every rank at once: a failure on one rank must not leave the others waiting.
     [[noreturn]] void abort(int code) const;
 

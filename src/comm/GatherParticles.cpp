@@ -1,14 +1,18 @@
-//! \brief Gathering particles on rank 0: flat byte records, then a stable sort by ID.
+//! \brief Moving host particles between ranks: flat records of doubles, bucketed by ID range.
 #include "comm/GatherParticles.hpp"
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <numeric>
+#include <stdexcept>
 #include <type_traits>
 
 namespace billow {
 
 namespace {
+
+static_assert(sizeof(std::int64_t) == sizeof(double), "IDs travel as 8-byte words");
 
 // Per particle: 3 coordinates, 3 velocities, mass, u, support, id, then the extra columns.
 std::size_t doublesPerParticle(const io::ParticleData& p) {
@@ -18,49 +22,50 @@ std::size_t doublesPerParticle(const io::ParticleData& p) {
     return n;
 }
 
-std::vector<char> pack(const io::ParticleData& p) {
-    const std::size_t per = doublesPerParticle(p), n = p.size();
-    std::vector<double> rows(per * n);
-    for (std::size_t i = 0; i < n; ++i) {
-        double* row = rows.data() + per * i;
-        for (int d = 0; d < 3; ++d) {
-            row[d] = p.coordinates[3 * i + d];
-            row[3 + d] = p.velocities[3 * i + d];
-        }
-        row[6] = p.masses[i];
-        row[7] = p.internal_energy[i];
-        row[8] = p.smoothing_length.empty() ? 0.0 : p.smoothing_length[i];
-        std::memcpy(&row[9], &p.ids[i], sizeof(double)); // the bits of the 64-bit ID
-        std::size_t at = 10;
-        for (const auto& e : p.extra)
-            for (int c = 0; c < e.columns; ++c)
-                row[at++] = e.data[e.columns * i + c];
+void packRow(const io::ParticleData& p, std::size_t i, double* row) {
+    for (int d = 0; d < 3; ++d) {
+        row[d] = p.coordinates[3 * i + d];
+        row[3 + d] = p.velocities[3 * i + d];
     }
-    std::vector<char> bytes(rows.size() * sizeof(double));
-    if (!bytes.empty())
-        std::memcpy(bytes.data(), rows.data(), bytes.size());
-    return bytes;
+    row[6] = p.masses[i];
+    row[7] = p.internal_energy[i];
+    row[8] = p.smoothing_length.empty() ? 0.0 : p.smoothing_length[i];
+    std::memcpy(&row[9], &p.ids[i], sizeof(double)); // the bits of the 64-bit ID
+    std::size_t at = 10;
+    for (const auto& e : p.extra)
+        for (int c = 0; c < e.columns; ++c)
+            row[at++] = e.data[e.columns * i + c];
 }
 
-} // namespace
+std::vector<double> packRows(const io::ParticleData& p) {
+    const std::size_t per = doublesPerParticle(p);
+    std::vector<double> rows(per * p.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+        packRow(p, i, rows.data() + per * i);
+    return rows;
+}
 
-io::ParticleData gatherParticles(const io::ParticleData& local, const Communicator& comm) {
-    static_assert(sizeof(std::int64_t) == sizeof(double), "IDs travel as 8-byte words");
-    const std::vector<char> bytes = comm.gatherToRoot(pack(local));
-    io::ParticleData out = local;
-    const std::size_t per = doublesPerParticle(local);
-    const std::size_t n = comm.root() ? bytes.size() / (per * sizeof(double)) : 0;
+std::int64_t idOfRow(const double* row) {
+    std::int64_t id;
+    std::memcpy(&id, &row[9], sizeof(double));
+    return id;
+}
+
+// The particles in `bytes` (rows as packRow writes them), sorted by ID, with `like`'s
+// metadata and dataset names.
+io::ParticleData unpackSorted(const std::vector<char>& bytes, const io::ParticleData& like) {
+    const std::size_t per = doublesPerParticle(like);
+    const std::size_t n = bytes.size() / (per * sizeof(double));
     std::vector<double> rows(per * n);
     if (n > 0)
         std::memcpy(rows.data(), bytes.data(), rows.size() * sizeof(double));
-    std::vector<std::int64_t> ids(n);
-    for (std::size_t i = 0; i < n; ++i)
-        std::memcpy(&ids[i], &rows[per * i + 9], sizeof(double));
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), std::size_t(0));
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return idOfRow(&rows[per * a]) < idOfRow(&rows[per * b]);
+    });
 
+    io::ParticleData out = like;
     out.coordinates.assign(3 * n, 0.0);
     out.velocities.assign(3 * n, 0.0);
     out.masses.resize(n);
@@ -78,13 +83,94 @@ io::ParticleData gatherParticles(const io::ParticleData& local, const Communicat
         out.masses[k] = row[6];
         out.internal_energy[k] = row[7];
         out.smoothing_length[k] = row[8];
-        out.ids[k] = ids[order[k]];
+        out.ids[k] = idOfRow(row);
         std::size_t at = 10;
         for (auto& e : out.extra)
             for (int c = 0; c < e.columns; ++c)
                 e.data[e.columns * k + c] = row[at++];
     }
     return out;
+}
+
+// Splits [min ID, max ID] over all ranks into `comm.size()` ranges of equal width (the last
+// may be narrower): rankOf(id) is the range holding id, the same function on every rank.
+class IdRanges {
+public:
+    IdRanges(const std::vector<std::int64_t>& ids, const Communicator& comm) {
+        constexpr long long none_lo = std::numeric_limits<long long>::max();
+        constexpr long long none_hi = std::numeric_limits<long long>::min();
+        const auto [lo, hi] = std::minmax_element(ids.begin(), ids.end());
+        const auto los = comm.allGather(ids.empty() ? none_lo : *lo);
+        const auto his = comm.allGather(ids.empty() ? none_hi : *hi);
+        _lo = *std::min_element(los.begin(), los.end());
+        const long long top = *std::max_element(his.begin(), his.end());
+        // Unsigned arithmetic: any two 64-bit IDs differ by less than 2^64.
+        const std::uint64_t width = top >= _lo ? fromLo(top) : 0;
+        const std::uint64_t per_rank = width / static_cast<std::uint64_t>(comm.size());
+        _step = per_rank < std::numeric_limits<std::uint64_t>::max() ? per_rank + 1 : per_rank;
+        _last = comm.size() - 1;
+    }
+    int rankOf(std::int64_t id) const {
+        return static_cast<int>(std::min<std::uint64_t>(fromLo(id) / _step, _last));
+    }
+
+private:
+    std::uint64_t fromLo(std::int64_t id) const {
+        return static_cast<std::uint64_t>(id) - static_cast<std::uint64_t>(_lo);
+    }
+    long long _lo = 0;
+    std::uint64_t _step = 1;
+    std::uint64_t _last = 0;
+};
+
+// Sends each row of `rows` (`per` doubles each) to rank `dest[k]`; returns what arrives.
+std::vector<char> sendRows(const std::vector<double>& rows, std::size_t per,
+                           const std::vector<int>& dest, const Communicator& comm) {
+    const std::size_t n = dest.size(), ranks = comm.size(), row_bytes = per * sizeof(double);
+    std::vector<std::size_t> counts(ranks, 0), offsets(ranks, 0);
+    for (int r : dest)
+        counts[r] += row_bytes;
+    for (std::size_t r = 1; r < ranks; ++r)
+        offsets[r] = offsets[r - 1] + counts[r - 1];
+    std::vector<char> send(n * row_bytes);
+    for (std::size_t k = 0; k < n; ++k) {
+        std::memcpy(send.data() + offsets[dest[k]], rows.data() + per * k, row_bytes);
+        offsets[dest[k]] += row_bytes;
+    }
+    std::vector<std::size_t> recv_counts;
+    return comm.exchange(send, counts, recv_counts);
+}
+
+} // namespace
+
+io::ParticleData orderById(const io::ParticleData& local, const Communicator& comm) {
+    const IdRanges ranges(local.ids, comm);
+    std::vector<int> dest(local.size());
+    for (std::size_t i = 0; i < local.size(); ++i)
+        dest[i] = ranges.rankOf(local.ids[i]);
+    io::ParticleData block =
+        unpackSorted(sendRows(packRows(local), doublesPerParticle(local), dest, comm), local);
+    const auto counts = comm.allGather(static_cast<long long>(block.size()));
+    block.offset = 0;
+    block.total = 0;
+    for (int r = 0; r < comm.size(); ++r) {
+        block.offset += r < comm.rank() ? counts[r] : 0;
+        block.total += counts[r];
+    }
+    return block;
+}
+
+io::ParticleData gatherParticles(const io::ParticleData& local, const Communicator& comm) {
+    // The blocks in rank order are already sorted by ID; rank 0 concatenates them.
+    const io::ParticleData block = orderById(local, comm);
+    const std::vector<double> rows = packRows(block);
+    std::vector<char> bytes(rows.size() * sizeof(double));
+    if (!bytes.empty())
+        std::memcpy(bytes.data(), rows.data(), bytes.size());
+    io::ParticleData all = unpackSorted(comm.gatherToRoot(bytes), block);
+    all.offset = 0;
+    all.total = 0;
+    return all;
 }
 
 io::ParticleData rankShare(const io::ParticleData& all, const Communicator& comm) {
@@ -106,6 +192,99 @@ io::ParticleData rankShare(const io::ParticleData& all, const Communicator& comm
     slice(out.ids, 1);
     for (auto& e : out.extra)
         slice(e.data, e.columns);
+    out.offset = first;
+    out.total = n;
+    return out;
+}
+
+std::optional<std::int64_t> duplicateId(const std::vector<std::int64_t>& ids,
+                                        const Communicator& comm) {
+    // Equal IDs fall in the same range, so each rank checks its own range alone.
+    const IdRanges ranges(ids, comm);
+    std::vector<double> rows(ids.size());
+    std::vector<int> dest(ids.size());
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+        std::memcpy(&rows[k], &ids[k], sizeof(double));
+        dest[k] = ranges.rankOf(ids[k]);
+    }
+    const std::vector<char> bytes = sendRows(rows, 1, dest, comm);
+    std::vector<std::int64_t> mine(bytes.size() / sizeof(std::int64_t));
+    if (!mine.empty())
+        std::memcpy(mine.data(), bytes.data(), bytes.size());
+    std::sort(mine.begin(), mine.end());
+    const auto dup = std::adjacent_find(mine.begin(), mine.end());
+    // The smallest duplicate over all ranks, so that every rank reports the same one.
+    const auto found = comm.allGather(dup != mine.end() ? 1 : 0);
+    const auto value = comm.allGather(dup != mine.end() ? *dup : 0);
+    for (int r = 0; r < comm.size(); ++r)
+        if (found[r])
+            return value[r];
+    return std::nullopt;
+}
+
+std::vector<double> fetchById(const std::vector<std::int64_t>& wanted,
+                              const std::vector<std::int64_t>& slice_ids,
+                              const std::vector<double>& table, int columns,
+                              const Communicator& comm) {
+    const int ranks = comm.size();
+    // Each rank's first ID; an empty rank takes its successor's, so the list stays sorted.
+    auto firsts = comm.allGather(slice_ids.empty() ? std::numeric_limits<long long>::max()
+                                                   : slice_ids.front());
+    for (int r = ranks - 2; r >= 0; --r)
+        firsts[r] = std::min(firsts[r], firsts[r + 1]);
+    std::vector<int> owner(wanted.size());
+    std::vector<double> requests(wanted.size());
+    for (std::size_t k = 0; k < wanted.size(); ++k) {
+        const auto it = std::upper_bound(firsts.begin(), firsts.end(), wanted[k]);
+        owner[k] = it == firsts.begin() ? 0 : static_cast<int>(it - firsts.begin()) - 1;
+        std::memcpy(&requests[k], &wanted[k], sizeof(double));
+    }
+    // Requests go out grouped by owner, in `wanted` order within each group.
+    std::vector<std::size_t> order(wanted.size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return owner[a] < owner[b]; });
+    std::vector<double> grouped(wanted.size());
+    std::vector<int> grouped_owner(wanted.size());
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        grouped[k] = requests[order[k]];
+        grouped_owner[k] = owner[order[k]];
+    }
+    std::vector<std::size_t> send_counts(ranks, 0);
+    for (int r : grouped_owner)
+        send_counts[r] += sizeof(double);
+    std::vector<char> send(grouped.size() * sizeof(double));
+    if (!send.empty())
+        std::memcpy(send.data(), grouped.data(), send.size());
+    std::vector<std::size_t> recv_counts;
+    const std::vector<char> asked = comm.exchange(send, send_counts, recv_counts);
+
+    // Answer each request with its row, in the order asked.
+    const std::size_t row_bytes = columns * sizeof(double);
+    std::vector<char> answer(asked.size() / sizeof(double) * row_bytes);
+    bool missing = false;
+    for (std::size_t k = 0; k < asked.size() / sizeof(double); ++k) {
+        std::int64_t id;
+        std::memcpy(&id, asked.data() + k * sizeof(double), sizeof(double));
+        const auto it = std::lower_bound(slice_ids.begin(), slice_ids.end(), id);
+        if (it == slice_ids.end() || *it != id) {
+            missing = true;
+            continue;
+        }
+        const std::size_t row = static_cast<std::size_t>(it - slice_ids.begin());
+        std::memcpy(answer.data() + k * row_bytes, table.data() + row * columns, row_bytes);
+    }
+    if (comm.max(missing ? 1.0 : 0.0) > 0.0)
+        throw std::runtime_error("billow: a particle ID asked for is on no rank");
+    std::vector<std::size_t> answer_counts(ranks), reply_counts(ranks);
+    for (int r = 0; r < ranks; ++r) {
+        answer_counts[r] = recv_counts[r] / sizeof(double) * row_bytes;
+        reply_counts[r] = send_counts[r] / sizeof(double) * row_bytes;
+    }
+    const std::vector<char> replies = comm.exchangeKnown(answer, answer_counts, reply_counts);
+    std::vector<double> out(wanted.size() * columns);
+    for (std::size_t k = 0; k < order.size(); ++k)
+        std::memcpy(out.data() + order[k] * columns, replies.data() + k * row_bytes, row_bytes);
     return out;
 }
 

@@ -7,6 +7,8 @@
 #include "core/Scan.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -168,19 +170,49 @@ void copyRows(const View& view, const IndexView<>& source, Index offset, Index n
         KOKKOS_LAMBDA(const Index g) { copyRow(view, offset + g, view, source(g)); });
 }
 
+// The shift s_d L_d along d of an image code (sum_d (s_d + 1) 3^d, s_d in {-1, 0, 1}).
+template <int Dim>
+KOKKOS_INLINE_FUNCTION double imageShift(int code, int d, const Box<Dim>& box) {
+    for (int e = 0; e < d; ++e)
+        code /= 3;
+    return (code % 3 - 1) * box.length[d];
+}
+
 // x + s L for the image code of each copy, in place on packed positions.
 template <int Dim, class Buf>
 void shiftPositions(const Buf& x, const IndexView<>& image, const Box<Dim>& box) {
     Kokkos::parallel_for(
         "billow::Halo::shift", Kokkos::RangePolicy<ExecSpace>(0, image.extent(0)),
         KOKKOS_LAMBDA(const Index k) {
-            int code = image(k);
-            for (int d = 0; d < Dim; ++d) {
-                const int s = code % 3 - 1;
-                code /= 3;
-                x(k * Dim + d) = x(k * Dim + d) + s * box.length[d];
-            }
+            for (int d = 0; d < Dim; ++d)
+                x(k * Dim + d) = x(k * Dim + d) + imageShift<Dim>(image(k), d, box);
         });
+}
+
+// Sends `fields` of the copies `source` (shifted by `image`), grouped by destination rank,
+// and stores the rows received in the ghost slots `slot`, or in order when `slot` is empty.
+template <int Dim>
+void exchangeGhostFields(ParticleSet<Dim>& particles, const Box<Dim>& box, const Communicator& comm,
+                         FieldMask fields, const IndexView<>& source, const IndexView<>& image,
+                         const std::vector<std::size_t>& send_counts,
+                         const std::vector<std::size_t>& recv_counts, const IndexView<>& slot) {
+    const Index n_local = particles.nLocal();
+    particles.forEachView([&](const auto& view, FieldMask bit) {
+        if (!fields.has(bit))
+            return;
+        using View = std::decay_t<decltype(view)>;
+        auto send = packRows(view, source);
+        if (FieldMask(FieldBit::Position).has(bit))
+            shiftPositions<Dim>(send, image, box);
+        ExecSpace().fence();
+        const auto recv =
+            exchangeRows<View>(comm, send, valuesPerRow(view), send_counts, recv_counts);
+        if (slot.extent(0) == 0)
+            unpackRows(view, n_local, recv);
+        else
+            unpackRowsAt(view, n_local, slot, recv);
+    });
+    ExecSpace().fence();
 }
 
 } // namespace Impl
@@ -268,12 +300,9 @@ void updateGhosts(ParticleSet<Dim>& particles, const Box<Dim>& box, const HaloPl
             Kokkos::parallel_for(
                 "billow::Halo::copyPositions", Kokkos::RangePolicy<ExecSpace>(0, n),
                 KOKKOS_LAMBDA(const Index g) {
-                    int code = image(g);
-                    for (int d = 0; d < Dim; ++d) {
-                        const int s = code % 3 - 1;
-                        code /= 3;
-                        x(n_local + g, d) = x(source(g), d) + s * box.length[d];
-                    }
+                    for (int d = 0; d < Dim; ++d)
+                        x(n_local + g, d) =
+                            x(source(g), d) + Impl::imageShift<Dim>(image(g), d, box);
                 });
         }
         particles.forEachView([&](const auto& view, FieldMask bit) {
@@ -284,19 +313,75 @@ void updateGhosts(ParticleSet<Dim>& particles, const Box<Dim>& box, const HaloPl
         ExecSpace().fence();
         return;
     }
-    particles.forEachView([&](const auto& view, FieldMask bit) {
-        if (!fields.has(bit))
-            return;
-        using View = std::decay_t<decltype(view)>;
-        auto send = Impl::packRows(view, source);
-        if (FieldMask(FieldBit::Position).has(bit))
-            Impl::shiftPositions<Dim>(send, plan.image, box);
-        ExecSpace().fence();
-        const auto recv = Impl::exchangeRows<View>(*plan.comm, send, Impl::valuesPerRow(view),
-                                                   plan.send_counts, plan.recv_counts);
-        Impl::unpackRows(view, n_local, recv);
-    });
+    Impl::exchangeGhostFields(particles, box, *plan.comm, fields, source, plan.image,
+                              plan.send_counts, plan.recv_counts, IndexView<>());
+}
+
+template <int Dim>
+HaloSubset haloSubset(const HaloPlan<Dim>& plan, const Kokkos::View<const int*, MemSpace>& needed) {
+    ScopedRegion region("billow::Halo::subset");
+    const Communicator& comm = *plan.comm;
+    const int ranks = comm.size();
+    const auto flags = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), needed);
+    // Ghosts are stored by source rank: ask each source for the flagged places in its block.
+    HaloSubset subset;
+    subset.recv_counts.assign(ranks, 0);
+    std::vector<Index> slots;
+    std::vector<std::int64_t> asks;
+    std::size_t at = 0;
+    for (int r = 0; r < ranks; ++r)
+        for (std::size_t k = 0; k < plan.recv_counts[r]; ++k, ++at)
+            if (flags(at) != 0) {
+                slots.push_back(static_cast<Index>(at));
+                asks.push_back(static_cast<std::int64_t>(k));
+                ++subset.recv_counts[r];
+            }
+    std::vector<std::size_t> ask_bytes(ranks);
+    for (int r = 0; r < ranks; ++r)
+        ask_bytes[r] = subset.recv_counts[r] * sizeof(std::int64_t);
+    std::vector<char> send(asks.size() * sizeof(std::int64_t));
+    if (!send.empty())
+        std::memcpy(send.data(), asks.data(), send.size());
+    std::vector<std::size_t> asked_bytes;
+    const std::vector<char> asked = comm.exchange(send, ask_bytes, asked_bytes);
+
+    // Each ask is a place in this rank's block of copies for the asking rank.
+    std::vector<Index> picks(asked.size() / sizeof(std::int64_t));
+    subset.send_counts.assign(ranks, 0);
+    std::size_t block = 0, k = 0;
+    for (int r = 0; r < ranks; ++r) {
+        subset.send_counts[r] = asked_bytes[r] / sizeof(std::int64_t);
+        for (std::size_t q = 0; q < subset.send_counts[r]; ++q, ++k) {
+            std::int64_t place;
+            std::memcpy(&place, asked.data() + k * sizeof(std::int64_t), sizeof(place));
+            picks[k] = static_cast<Index>(block + place);
+        }
+        block += plan.send_counts[r];
+    }
+    subset.slot = Impl::indicesToDevice(slots, "billow::Halo::subsetSlot");
+    const IndexView<> pick = Impl::indicesToDevice(picks, "billow::Halo::subsetPick");
+    subset.source = IndexView<>("billow::Halo::subsetSource", picks.size());
+    subset.image = IndexView<>("billow::Halo::subsetImage", picks.size());
+    const auto source = subset.source, image = subset.image;
+    const auto plan_source = plan.source, plan_image = plan.image;
+    Kokkos::parallel_for(
+        "billow::Halo::subsetCopies", Kokkos::RangePolicy<ExecSpace>(0, picks.size()),
+        KOKKOS_LAMBDA(const Index q) {
+            source(q) = plan_source(pick(q));
+            image(q) = plan_image(pick(q));
+        });
     ExecSpace().fence();
+    return subset;
+}
+
+template <int Dim>
+void updateGhosts(ParticleSet<Dim>& particles, const Box<Dim>& box, const HaloPlan<Dim>& plan,
+                  FieldMask fields, const HaloSubset& subset) {
+    ScopedRegion region("billow::Halo::exchange");
+    if (particles.nGhost() != plan.n_ghost)
+        throw std::logic_error("billow: a subset ghost update before the full one");
+    Impl::exchangeGhostFields(particles, box, *plan.comm, fields, subset.source, subset.image,
+                              subset.send_counts, subset.recv_counts, subset.slot);
 }
 
 template HaloPlan<1> buildHaloPlan(const ParticleSet<1>&, const Box<1>&, double,
@@ -308,5 +393,14 @@ template HaloPlan<3> buildHaloPlan(const ParticleSet<3>&, const Box<3>&, double,
 template void updateGhosts(ParticleSet<1>&, const Box<1>&, const HaloPlan<1>&, FieldMask);
 template void updateGhosts(ParticleSet<2>&, const Box<2>&, const HaloPlan<2>&, FieldMask);
 template void updateGhosts(ParticleSet<3>&, const Box<3>&, const HaloPlan<3>&, FieldMask);
+template HaloSubset haloSubset(const HaloPlan<1>&, const Kokkos::View<const int*, MemSpace>&);
+template HaloSubset haloSubset(const HaloPlan<2>&, const Kokkos::View<const int*, MemSpace>&);
+template HaloSubset haloSubset(const HaloPlan<3>&, const Kokkos::View<const int*, MemSpace>&);
+template void updateGhosts(ParticleSet<1>&, const Box<1>&, const HaloPlan<1>&, FieldMask,
+                           const HaloSubset&);
+template void updateGhosts(ParticleSet<2>&, const Box<2>&, const HaloPlan<2>&, FieldMask,
+                           const HaloSubset&);
+template void updateGhosts(ParticleSet<3>&, const Box<3>&, const HaloPlan<3>&, FieldMask,
+                           const HaloSubset&);
 
 } // namespace billow

@@ -30,6 +30,17 @@ struct HaloPlan {
     const Communicator* comm = nullptr;   //!< the ranks (null: one rank)
 };
 
+//! The part of a plan that a pass over some rows reads: only the ghosts in those rows'
+//! neighbour lists (under block steps, those of the active particles), requested from their
+//! senders. Other ghosts keep their last values, which no row of the pass reads.
+struct HaloSubset {
+    IndexView<> source; //!< local index each sent copy is made from, grouped by destination
+    IndexView<> image;  //!< image code of each sent copy
+    IndexView<> slot;   //!< ghost index (0 = first after the locals) of each row received
+    std::vector<std::size_t> send_counts; //!< copies sent to each rank
+    std::vector<std::size_t> recv_counts; //!< rows received from each rank
+};
+
 //! Builds the plan for the local particles of `particles`: every image (periodic shifts by 0
 //! or +-1 box lengths per dimension) of a local that lies within `width` of a rank's domain
 //! (per dimension) is sent to that rank, except a particle's identity image to its own rank.
@@ -50,5 +61,17 @@ HaloPlan<Dim> buildHaloPlan(const ParticleSet<Dim>& particles, const Box<Dim>& b
 template <int Dim>
 void updateGhosts(ParticleSet<Dim>& particles, const Box<Dim>& box, const HaloPlan<Dim>& plan,
                   FieldMask fields);
+
+//! The subset of a multi-rank `plan` for the ghosts flagged in `needed` (one flag per ghost,
+//! non-zero where a row of the pass has it as a neighbour): each rank asks each sender for its
+//! flagged ghosts. Collective.
+template <int Dim>
+HaloSubset haloSubset(const HaloPlan<Dim>& plan, const Kokkos::View<const int*, MemSpace>& needed);
+
+//! updateGhosts for the ghosts of `subset` only (the ghost region must be sized for `plan`
+//! already, by a full update since the plan was built). Collective.
+template <int Dim>
+void updateGhosts(ParticleSet<Dim>& particles, const Box<Dim>& box, const HaloPlan<Dim>& plan,
+                  FieldMask fields, const HaloSubset& subset);
 
 } // namespace billow

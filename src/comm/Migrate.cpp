@@ -8,19 +8,6 @@
 
 namespace billow {
 
-namespace {
-
-IndexView<> toDevice(const std::vector<Index>& rows, const char* label) {
-    IndexView<> out(std::string(label), rows.size());
-    const auto host = Kokkos::create_mirror_view(out);
-    for (std::size_t k = 0; k < rows.size(); ++k)
-        host(k) = rows[k];
-    Kokkos::deep_copy(out, host);
-    return out;
-}
-
-} // namespace
-
 template <int Dim>
 Index migrate(ParticleSet<Dim>& particles, const IndexView<>& owner, const Communicator& comm) {
     const Index n = particles.nLocal();
@@ -43,8 +30,8 @@ Index migrate(ParticleSet<Dim>& particles, const IndexView<>& owner, const Commu
         arrivals += c;
     const Index n_keep = static_cast<Index>(keep.size());
     const Index n_new = n_keep + static_cast<Index>(arrivals);
-    const auto keep_rows = toDevice(keep, "billow::Migrate::keep");
-    const auto leave_rows = toDevice(leave, "billow::Migrate::leave");
+    const auto keep_rows = Impl::indicesToDevice(keep, "billow::Migrate::keep");
+    const auto leave_rows = Impl::indicesToDevice(leave, "billow::Migrate::leave");
     particles.forEachView([&](auto& view, FieldMask) {
         using View = std::decay_t<decltype(view)>;
         const std::size_t per_row = Impl::valuesPerRow(view);

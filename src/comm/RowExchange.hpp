@@ -6,6 +6,7 @@
 #include "core/Types.hpp"
 
 #include <cstring>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -60,6 +61,16 @@ KOKKOS_INLINE_FUNCTION std::enable_if_t<View::rank == 3> unpackRow(const View& v
             view(i, d, e) = buf(at + d * view.extent(2) + e);
 }
 
+//! A device copy of host indices (the rows a host-side plan picked).
+inline IndexView<> indicesToDevice(const std::vector<Index>& rows, const char* label) {
+    IndexView<> out(std::string(label), rows.size());
+    const auto host = Kokkos::create_mirror_view(out);
+    for (std::size_t k = 0; k < rows.size(); ++k)
+        host(k) = rows[k];
+    Kokkos::deep_copy(out, host);
+    return out;
+}
+
 //! A flat device buffer of a View's value type.
 template <class View>
 using RowBuffer = Kokkos::View<typename View::non_const_value_type*, MemSpace>;
@@ -84,6 +95,16 @@ void unpackRows(const View& view, Index first, const RowBuffer<View>& buf) {
     Kokkos::parallel_for(
         "billow::Comm::unpack", Kokkos::RangePolicy<ExecSpace>(0, n),
         KOKKOS_LAMBDA(const Index k) { unpackRow(view, first + k, buf, k * per_row); });
+}
+
+//! view rows first + slots(k) = row k of `buf`.
+template <class View>
+void unpackRowsAt(const View& view, Index first, const IndexView<>& slots,
+                  const RowBuffer<View>& buf) {
+    const std::size_t per_row = valuesPerRow(view);
+    Kokkos::parallel_for(
+        "billow::Comm::unpackAt", Kokkos::RangePolicy<ExecSpace>(0, slots.extent(0)),
+        KOKKOS_LAMBDA(const Index k) { unpackRow(view, first + slots(k), buf, k * per_row); });
 }
 
 //! Exchanges packed rows: `send` holds `rows_to[r]` rows for each rank r in rank order; the

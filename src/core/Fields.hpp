@@ -106,6 +106,8 @@ public:
     constexpr FieldMask unite(FieldMask o) const { return FieldMask(_bits | o._bits); }
     //! Whether every field of `o` is in this mask.
     constexpr bool has(FieldMask o) const { return (_bits & o._bits) == o._bits; }
+    //! Whether no field is set.
+    constexpr bool empty() const { return _bits == 0; }
 
 private:
     static constexpr int kCoreBits = 5;

@@ -8,6 +8,7 @@
 #include "io/InputError.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -123,37 +124,49 @@ void fromColumns(const View& view, Index n, const std::vector<double>& data, int
     Kokkos::deep_copy(view, host);
 }
 
+// The same for a dataset read from a file.
+template <class View>
+void fromColumns(const View& view, Index n, const io::Dataset& data,
+                 const std::vector<std::size_t>& rows) {
+    fromColumns(view, n, data.data, data.columns, rows);
+}
+
 } // namespace Impl
 
 template <int Dim>
-void HydroDriver<Dim>::restore(const io::ParticleData& all, const std::string& source) {
+void HydroDriver<Dim>::restore(const io::ParticleData& share, const std::string& source) {
     auto dataset = [&](const std::string& name) -> const io::Dataset& {
-        for (const auto& d : all.extra)
+        for (const auto& d : share.extra)
             if (d.name == name)
                 return d;
         throw InputError(source + ": the restart file has no PartType0/" + name +
                          ", which this run needs");
     };
     auto& p = _particles;
-    std::vector<std::size_t> rows = Impl::rowsById(p.id, p.nLocal(), all, source);
+    std::vector<std::size_t> rows = Impl::rowsById(p.id, p.nLocal(), share, source);
     // The list's positions and h first, to build the list the checkpointed run held.
     Impl::fromColumns(p.x, p.nLocal(), dataset("ListPositions").data, 3, rows);
     Impl::fromColumns(p.h, p.nLocal(), dataset("ListSmoothingLength").data, 1, rows);
-    Impl::fromColumns(p.v, p.nLocal(), all.velocities, 3, rows);
-    Impl::fromColumns(p.m, p.nLocal(), all.masses, 1, rows);
+    Impl::fromColumns(p.v, p.nLocal(), share.velocities, 3, rows);
+    Impl::fromColumns(p.m, p.nLocal(), share.masses, 1, rows);
     p.forEachOptionalView([&](const auto& view, Field field) {
         if (field == Field::InternalEnergy)
-            Impl::fromColumns(view, p.nLocal(), all.internal_energy, 1, rows);
+            Impl::fromColumns(view, p.nLocal(), share.internal_energy, 1, rows);
         else
-            Impl::fromColumns(view, p.nLocal(), dataset(nameOf(field)).data,
-                              dataset(nameOf(field)).columns, rows);
+            Impl::fromColumns(view, p.nLocal(), dataset(nameOf(field)), rows);
     });
     rebuildNeighbors();
-    // Migration moved and reordered the locals: find their rows again.
-    rows = Impl::rowsById(p.id, p.nLocal(), all, source);
-    Impl::fromColumns(p.x, p.nLocal(), all.coordinates, 3, rows);
+    // Migration moved the locals to their owners: fetch their rows from the ranks that read
+    // them.
+    const auto ids = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.id);
+    const std::vector<std::int64_t> wanted(ids.data(), ids.data() + p.nLocal());
+    std::vector<std::size_t> own(p.nLocal());
+    std::iota(own.begin(), own.end(), std::size_t(0));
+    Impl::fromColumns(p.x, p.nLocal(), fetchById(wanted, share.ids, share.coordinates, 3, _comm), 3,
+                      own);
     // Files hold the support radius 2h; halving is exact.
-    Impl::fromColumns(p.h, p.nLocal(), all.smoothing_length, 1, rows, 0.5);
+    Impl::fromColumns(p.h, p.nLocal(),
+                      fetchById(wanted, share.ids, share.smoothing_length, 1, _comm), 1, own, 0.5);
     billow::updateGhosts(_particles, _box, _halo, FieldBit::Position | FieldBit::SmoothingLength);
 }
 
@@ -316,9 +329,64 @@ std::size_t HydroDriver<Dim>::residentBytes() const {
     return bytes;
 }
 
+namespace Impl {
+
+// How many of the allocated fields `fields` names.
+template <int Dim>
+std::size_t fieldCount(ParticleSet<Dim>& particles, FieldMask fields) {
+    std::size_t n = 0;
+    particles.forEachView([&](const auto&, FieldMask bit) { n += fields.has(bit) ? 1 : 0; });
+    return n;
+}
+
+} // namespace Impl
+
 template <int Dim>
 void HydroDriver<Dim>::updateGhosts(FieldMask fields) {
     billow::updateGhosts(_particles, _box, _halo, fields);
+    if (_comm.size() > 1) {
+        _ghost_rows_received += _halo.n_ghost * Impl::fieldCount(_particles, fields);
+        _ghost_rows_full += _halo.n_ghost * Impl::fieldCount(_particles, fields);
+    }
+}
+
+template <int Dim>
+void HydroDriver<Dim>::updateGhostsFor(FieldMask fields, const IndexView<>& rows) {
+    if (_comm.size() == 1 || fields.empty()) {
+        updateGhosts(fields);
+        return;
+    }
+    // A full update when any rank's ghost region is not sized for the plan yet, or when the
+    // rows cover over half the particles: they need most ghosts anyway, and the request round
+    // would cost more than it saves. The choice is global, as both paths are collective; one
+    // reduction (of integers, exact in doubles) decides it.
+    const std::vector<double> counts = _comm.sumInRankOrder(std::vector<double>{
+        static_cast<double>(rows.extent(0)), static_cast<double>(_particles.nLocal()),
+        _particles.nGhost() != _halo.n_ghost ? 1.0 : 0.0});
+    if (counts[2] > 0.0 || 2.0 * counts[0] > counts[1]) {
+        updateGhosts(fields);
+        return;
+    }
+    // Flag each ghost some row has as a neighbour. Concurrent rows may flag the same ghost:
+    // the stores are atomic, and the flags are the same whatever the order.
+    Kokkos::View<int*, MemSpace> needed("billow::HydroDriver::neededGhosts", _halo.n_ghost);
+    const auto offsets = _neighbors.offsets;
+    const auto neighbors = _neighbors.neighbors;
+    const Index n_local = _particles.nLocal();
+    Kokkos::parallel_for(
+        "billow::HydroDriver::flagGhosts", Kokkos::RangePolicy<ExecSpace>(0, rows.extent(0)),
+        KOKKOS_LAMBDA(const Index k) {
+            const Index i = rows(k);
+            for (std::size_t e = offsets(i); e < offsets(i + 1); ++e)
+                if (neighbors(e) >= n_local)
+                    Kokkos::atomic_exchange(&needed(neighbors(e) - n_local), 1);
+        });
+    ExecSpace().fence();
+    const HaloSubset subset = haloSubset(_halo, needed);
+    billow::updateGhosts(_particles, _box, _halo, fields, subset);
+    const std::size_t fields_sent = Impl::fieldCount(_particles, fields);
+    _ghost_rows_received += subset.slot.extent(0) * fields_sent;
+    _ghost_rows_full += _halo.n_ghost * fields_sent;
 }
 
 template <int Dim>
@@ -429,7 +497,7 @@ io::ParticleData HydroDriver<Dim>::toHost(double time, bool checkpoint) const {
         p.extra.push_back(Impl::hostColumns("ListPositions", _x_built, n));
         p.extra.push_back(Impl::hostColumns("ListSmoothingLength", _h_built, n));
     }
-    return gatherParticles(p, _comm);
+    return p;
 }
 
 template <int Dim>

@@ -82,6 +82,14 @@ public:
     double displacement() const { return _displacement; }
     //! Refreshes ghost copies of `fields` from their sources.
     void updateGhosts(FieldMask fields);
+    //! Refreshes the ghost copies of `fields` that the neighbour lists of `rows` hold. On
+    //! several ranks only those are exchanged (under block steps, what the active particles
+    //! need); on one rank every ghost is copied on the device. Collective.
+    void updateGhostsFor(FieldMask fields, const IndexView<>& rows);
+    //! Ghost rows received from other ranks so far, one per ghost and field exchanged.
+    std::size_t ghostRowsReceived() const { return _ghost_rows_received; }
+    //! The rows those exchanges would have moved had each sent every ghost (no subsets).
+    std::size_t ghostRowsOfFullExchanges() const { return _ghost_rows_full; }
     //! x += v dt for local particles.
     void drift(double dt);
 
@@ -99,7 +107,7 @@ public:
     void pass(const std::string& label, FieldMask ghost_fields, const Pass& pass,
               const IndexView<>& rows) {
         ScopedRegion region(label);
-        updateGhosts(ghost_fields);
+        updateGhostsFor(ghost_fields, rows);
         neighborParallelFor<Dim>(label, _neighbors, _particles.x, pass,
                                  Kokkos::View<const Index*, MemSpace>(rows));
         ExecSpace().fence();
@@ -114,18 +122,20 @@ public:
     std::array<double, 2> minHMaxSpeed() const;
     //! Mass, energies and momentum of all particles (summed per rank, then in rank order).
     Totals totals() const;
-    //! Every rank's locals on rank 0 in ID order (the snapshot layout, with the allocated
-    //! scalar fields); other ranks get no particles. Collective. A `checkpoint` keeps the
-    //! positions as they are (unwrapped between list builds) and adds the list's state:
-    //! ListPositions and ListSmoothingLength, the x and h it was built from.
+    //! This rank's locals on the host (the snapshot layout, with the allocated scalar fields;
+    //! orderById makes a file's blocks of them). A `checkpoint` keeps the positions as they are
+    //! (unwrapped between list builds) and adds the list's state: ListPositions and
+    //! ListSmoothingLength, the x and h it was built from.
     io::ParticleData toHost(double time, bool checkpoint = false) const;
-    //! Sets every field of the locals from `all` (every particle, sorted by ID; a checkpoint's
-    //! datasets), each local finding its row by ID. Throws InputError naming `source` if a
+    //! Sets every field of the locals from `share` (this rank's rows of a checkpoint, which
+    //! are its locals; sorted by ID, ascending across ranks), each local finding its row by
+    //! ID. Throws InputError naming `source` if a
     //! field the scheme allocates is missing. Then rebuilds the neighbour list from the saved
     //! ListPositions and ListSmoothingLength, so that it is the list the checkpointed run held
-    //! (the same rows, in the same order), and sets x and h back to their current values.
+    //! (the same rows, in the same order), migrating particles to their owners, and sets x
+    //! and h back to their current values, fetched by ID from the ranks that read them.
     //! Collective.
-    void restore(const io::ParticleData& all, const std::string& source);
+    void restore(const io::ParticleData& share, const std::string& source);
     //! Bytes this driver keeps allocated: every particle field (locals and ghosts), the
     //! neighbour list and the search bookkeeping (radii, positions at the last build).
     std::size_t residentBytes() const;
@@ -143,6 +153,8 @@ private:
     Decomposition<Dim> _domains;
     bool _decomposed = false;
     HaloPlan<Dim> _halo;
+    std::size_t _ghost_rows_received = 0;
+    std::size_t _ghost_rows_full = 0;
     NeighborList<> _neighbors;
     ScalarView<> _radius;
     VectorView<Dim> _x_built;

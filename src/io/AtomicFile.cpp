@@ -8,17 +8,26 @@
 
 namespace billow::io {
 
-void writeAtomically(const std::string& path,
-                     const std::function<void(const std::string&)>& write) {
-    // The pid keeps two processes writing the same output from sharing a temporary.
-    const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write,
+                     const Communicator& comm) {
+    // Rank 0's pid keeps two runs writing the same output from sharing a temporary.
+    const std::string tmp = path + ".tmp." + std::to_string(comm.allGather(::getpid())[0]);
     try {
         write(tmp);
-        if (std::rename(tmp.c_str(), path.c_str()) != 0)
-            throw std::runtime_error("billow: cannot rename " + tmp + " to " + path);
     } catch (...) {
+        // Parallel writers fail on every rank together (h5::File::everywhere); should one
+        // rank fail alone, main stops every rank (Communicator::abort), and the ranks waiting
+        // below never rename a partial file over `path`.
         std::remove(tmp.c_str());
         throw;
+    }
+    // Rename only once every rank has finished writing.
+    comm.min(1.0);
+    const bool renamed = !comm.root() || std::rename(tmp.c_str(), path.c_str()) == 0;
+    if (comm.min(renamed ? 1.0 : 0.0) < 1.0) {
+        if (comm.root())
+            std::remove(tmp.c_str());
+        throw std::runtime_error("billow: cannot rename " + tmp + " to " + path);
     }
 }
 

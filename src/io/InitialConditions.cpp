@@ -1,6 +1,7 @@
 //! \brief Gadget/SWIFT IC reader.
 #include "io/InitialConditions.hpp"
 
+#include "comm/AgreeOnError.hpp"
 #include "io/Hdf5.hpp"
 #include "io/InputError.hpp"
 
@@ -20,9 +21,11 @@ std::string shapeText(const std::vector<hsize_t>& shape) {
     return s.str();
 }
 
-// Reads a dataset that must have shape N (columns == 1) or N x columns.
-void readColumns(hid_t gas, const std::string& file, const std::string& name, std::size_t n,
-                 int columns, std::vector<double>& out) {
+// Reads this rank's `rows` of a dataset that must have shape N (columns == 1) or N x columns,
+// N = rows.total.
+void readColumns(const h5::File& h5file, hid_t gas, const std::string& file,
+                 const std::string& name, h5::Rows rows, int columns, std::vector<double>& out) {
+    const std::size_t n = rows.total;
     const auto shape = h5::datasetShape(gas, name);
     const bool ok = columns == 1 ? (shape.size() == 1 && shape[0] == n)
                                  : (shape.size() == 2 && shape[0] == n &&
@@ -35,8 +38,8 @@ void readColumns(hid_t gas, const std::string& file, const std::string& name, st
         throw InputError(file + ": dataset /PartType0/" + name + " has shape " + shapeText(shape) +
                          ", expected " + expected.str());
     }
-    out.resize(n * columns);
-    if (!h5::readDataset(gas, name, H5T_NATIVE_DOUBLE, out.data()))
+    out.resize(rows.count * columns);
+    if (!h5::readDataset(h5file, gas, name, H5T_NATIVE_DOUBLE, out.data(), rows))
         throw InputError(file + ": cannot read /PartType0/" + name + " as numbers");
 }
 
@@ -48,14 +51,14 @@ void validateParticles(const ParticleData& p, const std::string& source) {
         for (std::size_t k = 0; k < values.size(); ++k) {
             if (!std::isfinite(values[k]) || (positive && !(values[k] > 0.0))) {
                 std::ostringstream msg;
-                msg << source << ": " << name << " of particle " << k / (values.size() / n)
-                    << " is " << values[k] << ", expected a finite" << (positive ? " positive" : "")
-                    << " number";
+                msg << source << ": " << name << " of particle "
+                    << p.offset + k / (values.size() / n) << " is " << values[k]
+                    << ", expected a finite" << (positive ? " positive" : "") << " number";
                 throw InputError(msg.str());
             }
         }
     };
-    if (n == 0)
+    if (p.globalSize() == 0)
         throw InputError(source + ": no gas particles (PartType0 is empty)");
     check(p.coordinates, "Coordinates", false);
     check(p.velocities, "Velocities", false);
@@ -64,23 +67,20 @@ void validateParticles(const ParticleData& p, const std::string& source) {
     check(p.smoothing_length, "SmoothingLength", true);
     for (std::size_t k = 0; k < p.internal_energy.size(); ++k)
         if (p.internal_energy[k] < 0.0)
-            throw InputError(source + ": InternalEnergy of particle " + std::to_string(k) +
-                             " is negative");
+            throw InputError(source + ": InternalEnergy of particle " +
+                             std::to_string(p.offset + k) + " is negative");
     for (std::size_t k = 0; k < n; ++k)
         for (int d = p.dimension; d < 3; ++d)
             if (p.coordinates[3 * k + d] != 0.0 || p.velocities[3 * k + d] != 0.0)
-                throw InputError(source + ": particle " + std::to_string(k) + " has a non-zero " +
-                                 "component " + std::to_string(d) + " in a " +
+                throw InputError(source + ": particle " + std::to_string(p.offset + k) +
+                                 " has a non-zero " + "component " + std::to_string(d) + " in a " +
                                  std::to_string(p.dimension) + "D run");
 }
 
-ParticleData readInitialConditions(const std::string& path, int dimension) {
+ParticleData readInitialConditions(const std::string& path, int dimension,
+                                   const Communicator& comm) {
+    const h5::File file = h5::openForReading(path, "initial-conditions file", comm);
     h5::QuietErrors quiet;
-    if (H5Fis_hdf5(path.c_str()) <= 0)
-        throw InputError(path + ": initial-conditions file is missing or not an HDF5 file");
-    h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-    if (!file.valid())
-        throw InputError(path + ": cannot open the initial-conditions file");
     if (!h5::exists(file.id(), "PartType0"))
         throw InputError(path + ": no /PartType0 group (gas particles) in the IC file");
     h5::Handle gas(H5Gopen2(file.id(), "PartType0", H5P_DEFAULT), H5Gclose);
@@ -126,7 +126,11 @@ ParticleData readInitialConditions(const std::string& path, int dimension) {
         throw InputError(path + ": dataset /PartType0/Coordinates has shape " +
                          shapeText(coord_shape) + ", expected N x 3");
     const std::size_t n = coord_shape[0];
-    readColumns(gas.id(), path, "Coordinates", n, 3, p.coordinates);
+    const h5::Rows rows = h5::Rows::share(n, comm);
+
+    p.offset = rows.first;
+    p.total = n;
+    readColumns(file, gas.id(), path, "Coordinates", rows, 3, p.coordinates);
     if (!num_part.empty()) {
         const double total = num_part[0] + (high_word.empty() ? 0.0 : high_word[0] * 4294967296.0);
         if (total != static_cast<double>(n))
@@ -135,47 +139,48 @@ ParticleData readInitialConditions(const std::string& path, int dimension) {
     }
     // Gadget files may give one mass for all gas particles in MassTable[0] instead.
     if (!h5::exists(gas.id(), "Masses") && !mass_table.empty() && mass_table[0] > 0.0)
-        p.masses.assign(n, mass_table[0]);
+        p.masses.assign(rows.count, mass_table[0]);
     else
-        readColumns(gas.id(), path, "Masses", n, 1, p.masses);
-    readColumns(gas.id(), path, "InternalEnergy", n, 1, p.internal_energy);
+        readColumns(file, gas.id(), path, "Masses", rows, 1, p.masses);
+    readColumns(file, gas.id(), path, "InternalEnergy", rows, 1, p.internal_energy);
     if (h5::exists(gas.id(), "Velocities"))
-        readColumns(gas.id(), path, "Velocities", n, 3, p.velocities);
+        readColumns(file, gas.id(), path, "Velocities", rows, 3, p.velocities);
     else
-        p.velocities.assign(3 * n, 0.0);
+        p.velocities.assign(3 * rows.count, 0.0);
     if (h5::exists(gas.id(), "SmoothingLength"))
-        readColumns(gas.id(), path, "SmoothingLength", n, 1, p.smoothing_length);
+        readColumns(file, gas.id(), path, "SmoothingLength", rows, 1, p.smoothing_length);
     if (h5::exists(gas.id(), "ParticleIDs")) {
         const auto shape = h5::datasetShape(gas.id(), "ParticleIDs");
         if (shape.size() != 1 || shape[0] != n)
             throw InputError(path + ": dataset /PartType0/ParticleIDs has shape " +
                              shapeText(shape) + ", expected " + std::to_string(n));
-        std::vector<long long> ids(n);
-        if (!h5::readDataset(gas.id(), "ParticleIDs", H5T_NATIVE_LLONG, ids.data()))
+        std::vector<long long> ids(rows.count);
+        if (!h5::readDataset(file, gas.id(), "ParticleIDs", H5T_NATIVE_LLONG, ids.data(), rows))
             throw InputError(path + ": cannot read /PartType0/ParticleIDs as integers");
         p.ids.assign(ids.begin(), ids.end());
     } else {
-        p.ids.resize(n);
-        for (std::size_t k = 0; k < n; ++k)
-            p.ids[k] = static_cast<std::int64_t>(k + 1);
+        p.ids.resize(rows.count);
+        for (std::size_t k = 0; k < rows.count; ++k)
+            p.ids[k] = static_cast<std::int64_t>(rows.first + k + 1);
     }
-    validateParticles(p, path);
+    agreeOnInputError(comm, [&] { validateParticles(p, path); });
     return p;
 }
 
 ParticleData readSnapshot(const std::string& path, int dimension,
-                          const std::vector<std::string>& extras) {
-    ParticleData p = readInitialConditions(path, dimension);
+                          const std::vector<std::string>& extras, const Communicator& comm) {
+    ParticleData p = readInitialConditions(path, dimension, comm);
+    const h5::File file = h5::openForReading(path, "snapshot", comm);
     h5::QuietErrors quiet;
-    h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     h5::Handle gas(H5Gopen2(file.id(), "/PartType0", H5P_DEFAULT), H5Gclose);
+    const h5::Rows rows{p.offset, p.size(), p.globalSize()};
     for (const auto& name : extras) {
         if (!h5::exists(gas.id(), name))
             continue;
         const auto shape = h5::datasetShape(gas.id(), name);
         const int columns = shape.size() == 2 ? static_cast<int>(shape[1]) : 1;
         Dataset d{name, columns, {}};
-        readColumns(gas.id(), path, name, p.size(), columns, d.data);
+        readColumns(file, gas.id(), path, name, rows, columns, d.data);
         p.extra.push_back(std::move(d));
     }
     return p;

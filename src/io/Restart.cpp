@@ -22,12 +22,9 @@ double RestartState::number(const std::string& path, const std::string& key) con
 }
 
 RestartState readRestartState(const std::string& path) {
+    // Every rank reads these few attributes itself; the particles are read in parallel.
+    const h5::File file = h5::openForReading(path, "restart file", Communicator::self());
     h5::QuietErrors quiet;
-    if (H5Fis_hdf5(path.c_str()) <= 0)
-        throw InputError(path + ": restart file is missing, truncated or not an HDF5 file");
-    h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-    if (!file.valid())
-        throw InputError(path + ": cannot open the restart file (truncated or corrupted?)");
     if (!h5::exists(file.id(), "Restart"))
         throw InputError(path + ": not a restart file (no /Restart group); a snapshot starts a new "
                                 "run as scene.initial_conditions.file instead");

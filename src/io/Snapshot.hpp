@@ -1,6 +1,7 @@
 //! \brief Gadget-layout HDF5 snapshots (readable by yt's Gadget frontend and by billow as ICs).
 #pragma once
 
+#include "comm/Communicator.hpp"
 #include "io/ParticleData.hpp"
 
 #include <string>
@@ -20,9 +21,12 @@ struct SnapshotMeta {
     std::string restart_diagnostics; //!< diagnostics.csv rows so far (/Restart/Diagnostics)
 };
 
-//! Writes `particles` to `path` atomically (temporary name, then rename).
-void writeSnapshot(const std::string& path, const ParticleData& particles,
-                   const SnapshotMeta& meta);
+//! Writes `particles` to `path` atomically (temporary name, then rename). With several ranks
+//! it is one collective parallel-HDF5 write: every rank calls it with its part, which goes to
+//! rows [offset, offset + size) of each dataset (orderById gives each rank its block of the
+//! ID order); the file gets rank 0's `meta`.
+void writeSnapshot(const std::string& path, const ParticleData& particles, const SnapshotMeta& meta,
+                   const Communicator& comm = Communicator::self());
 
 //! "snapshot_0007.hdf5" for index 7.
 std::string snapshotName(int index);

@@ -81,6 +81,17 @@ void driftById(HydroDriver<Dim>& driver, double step) {
     Kokkos::fence();
 }
 
+// Sets every local's mass to base + 1e-3 ID.
+template <int Dim>
+void setMassById(HydroDriver<Dim>& driver, double base) {
+    const auto m = driver.particles().m;
+    const auto id = driver.particles().id;
+    Kokkos::parallel_for(
+        "test::mass", driver.particles().nLocal(),
+        KOKKOS_LAMBDA(const Index i) { m(i) = base + 1e-3 * id(i); });
+    Kokkos::fence();
+}
+
 template <int Dim>
 void checkAgainstOneRank(bool periodic, NeighborCriterion criterion, test::Layout layout,
                          double drift = 0.0) {
@@ -152,6 +163,65 @@ void checkAgainstOneRank(bool periodic, NeighborCriterion criterion, test::Layou
                 EXPECT_EQ(shift, 0.0);
             }
         }
+    }
+}
+
+// A pass over some rows refreshes exactly the ghosts in those rows' lists: each gets its
+// source's new value, and (on several ranks) every other ghost keeps its old one, so nothing
+// else travelled.
+TEST(MpiHalo, PassOverSomeRowsExchangesExactlyTheGhostsTheyNeed) {
+    const Communicator& comm = Communicator::world();
+    const Index n = 1500;
+    const auto full = test::makeParticles<3>(n, 1.0, 0.04, 0.12, test::Layout::Random, 11);
+    const HostParticles<3> all(full);
+    Box<3> box;
+    box.length = {1.0, 1.0, 1.0};
+    box.periodic = true;
+    const Index first = n * comm.rank() / comm.size(), last = n * (comm.rank() + 1) / comm.size();
+    HydroDriver<3> driver(box, slice(all, first, last), 0.1, NeighborCriterion::Gather, comm);
+    driver.rebuildNeighbors();
+    setMassById(driver, 1.0);
+    driver.updateGhosts(FieldBit::Mass);
+    setMassById(driver, 2.0);
+
+    // Every tenth local, like the active few of a block step.
+    const Index n_local = driver.particles().nLocal();
+    std::vector<Index> chosen;
+    for (Index i = 0; i < n_local; i += 10)
+        chosen.push_back(i);
+    IndexView<> rows("test::rows", chosen.size());
+    const auto host_rows = Kokkos::create_mirror_view(rows);
+    for (std::size_t k = 0; k < chosen.size(); ++k)
+        host_rows(k) = chosen[k];
+    Kokkos::deep_copy(rows, host_rows);
+    const std::size_t before = driver.ghostRowsReceived();
+    driver.updateGhostsFor(FieldBit::Mass, rows);
+    const std::size_t received = driver.ghostRowsReceived() - before;
+
+    const auto offsets =
+        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), driver.neighbors().offsets);
+    const auto neighbors =
+        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), driver.neighbors().neighbors);
+    std::vector<bool> needed(driver.particles().nGhost(), false);
+    for (const Index i : chosen)
+        for (std::size_t k = offsets(i); k < offsets(i + 1); ++k)
+            if (neighbors(k) >= n_local)
+                needed[neighbors(k) - n_local] = true;
+    const HostParticles<3> mine(driver.particles());
+    std::size_t wrong = 0, stale = 0, n_needed = 0;
+    for (Index g = 0; g < driver.particles().nGhost(); ++g) {
+        const double fresh = 2.0 + 1e-3 * mine.id(n_local + g);
+        const double old = 1.0 + 1e-3 * mine.id(n_local + g);
+        const double m = mine.m(n_local + g);
+        n_needed += needed[g] ? 1 : 0;
+        wrong += needed[g] && m != fresh ? 1 : 0;
+        stale += !needed[g] && m == old ? 1 : 0;
+    }
+    EXPECT_EQ(wrong, 0u) << "needed ghosts without their source's value on rank " << comm.rank();
+    if (comm.size() > 1) {
+        EXPECT_EQ(received, n_needed);
+        EXPECT_EQ(stale, driver.particles().nGhost() - n_needed);
+        EXPECT_LT(n_needed, static_cast<std::size_t>(driver.particles().nGhost()));
     }
 }
 

@@ -6,7 +6,9 @@
 # come out bitwise equal; only the global totals (summed per rank, then in rank order) may
 # differ in the last bits. Decks: the 3D Sod tube (SPH, global steps) and the 2D KHI of McNally
 # et al. with SPH (Cullen-Dehnen, time-dependent conduction, block steps with the wake-up
-# limiter) and with MFM (block steps), 20 steps each. yt reads the 4-rank Sod snapshot.
+# limiter) and with MFM (block steps), 20 steps each, and the Sod tube again from the first
+# 1-rank snapshot as IC file, which each rank reads its share of in parallel. Snapshots are
+# written collectively (parallel HDF5); yt reads the 4-rank Sod snapshot.
 # Usage: ranks.sh BILLOW MPIRUN
 root_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 source "$root_dir/tests/cli/common.sh"
@@ -47,9 +49,20 @@ check_deck() { # NAME DECK ARGS...
 
 check_deck sod_3d "$root_dir/inputs/sod/sod_3d.yaml" --set scene.initial_conditions.spacing=0.0625 \
     --set hydro.neighbours=64 --set time.step_mode=global
-# yt opens a snapshot written by 4 ranks (one file, gathered on rank 0).
+# yt opens a snapshot written by 4 ranks (one file, written collectively).
 /usr/bin/python3 "$root_dir/tests/ecosystem/yt_load.py" "$(last_snapshot sod_3d/4)" > yt.log 2>&1 ||
     fail "yt could not read the 4-rank snapshot: $(tail -5 yt.log)"
+[ -f sod_3d/1/snapshot_0000.hdf5 ] || fail "sod_3d wrote no first snapshot"
+cat > sod_file.yaml << EOF
+scene:
+  dimension: 3
+  periodic: true
+  gamma: 1.6666666666666667
+  initial_conditions: {file: $PWD/sod_3d/1/snapshot_0000.hdf5}
+hydro: {scheme: sph, kernel: wendland_c6, neighbours: 64}
+time: {end: 0.2, courant: 0.15, step_mode: global}
+EOF
+check_deck sod_file sod_file.yaml
 check_deck khi_sph "$root_dir/inputs/khi/mcnally_2d.yaml" \
     --set scene.initial_conditions.spacing=0.03125 --set analysis.khi=false
 check_deck khi_mfm "$root_dir/inputs/khi/mcnally_2d.yaml" \
