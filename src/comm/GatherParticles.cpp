@@ -161,13 +161,13 @@ io::ParticleData orderById(const io::ParticleData& local, const Communicator& co
 }
 
 io::ParticleData gatherParticles(const io::ParticleData& local, const Communicator& comm) {
-    // The blocks in rank order are already sorted by ID; rank 0 concatenates them.
-    const io::ParticleData block = orderById(local, comm);
-    const std::vector<double> rows = packRows(block);
+    // Rank 0 sorts what arrives, so `local` may be in any order (an orderById block arrives
+    // sorted already, which the stable sort passes through quickly).
+    const std::vector<double> rows = packRows(local);
     std::vector<char> bytes(rows.size() * sizeof(double));
     if (!bytes.empty())
         std::memcpy(bytes.data(), rows.data(), bytes.size());
-    io::ParticleData all = unpackSorted(comm.gatherToRoot(bytes), block);
+    io::ParticleData all = unpackSorted(comm.gatherToRoot(bytes), local);
     all.offset = 0;
     all.total = 0;
     return all;

@@ -345,8 +345,9 @@ template <int Dim>
 void HydroDriver<Dim>::updateGhosts(FieldMask fields) {
     billow::updateGhosts(_particles, _box, _halo, fields);
     if (_comm.size() > 1) {
-        _ghost_rows_received += _halo.n_ghost * Impl::fieldCount(_particles, fields);
-        _ghost_rows_full += _halo.n_ghost * Impl::fieldCount(_particles, fields);
+        const std::size_t rows = _halo.n_ghost * Impl::fieldCount(_particles, fields);
+        _ghost_rows_received += rows;
+        _ghost_rows_full += rows;
     }
 }
 
