@@ -36,6 +36,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT Kokkos_ENABLE_CUDA)
   if(BILLOW_WARNINGS_AS_ERRORS)
     target_compile_options(billow_warnings INTERFACE -Werror)
   endif()
+  # sqrt's errno on a negative argument (which billow never reads) makes GCC guard every
+  # square root with a compare and a library call: the pair loops' 1-2 per pair. Results are
+  # the same bits (docs/performance.md: SPH step -6%, MFM -3%, medians of 3 alternating runs).
+  target_compile_options(billow_warnings INTERFACE $<$<CONFIG:Release>:-fno-math-errno>)
 endif()
 if(Kokkos_ENABLE_CUDA)
   # nvcc only warns when device code calls a host function, which then fails at run time on a

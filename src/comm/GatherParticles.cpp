@@ -51,14 +51,20 @@ std::int64_t idOfRow(const double* row) {
     return id;
 }
 
-// The particles in `bytes` (rows as packRow writes them), sorted by ID, with `like`'s
-// metadata and dataset names.
-io::ParticleData unpackSorted(const std::vector<char>& bytes, const io::ParticleData& like) {
-    const std::size_t per = doublesPerParticle(like);
-    const std::size_t n = bytes.size() / (per * sizeof(double));
-    std::vector<double> rows(per * n);
-    if (n > 0)
+// Rows as packRow writes them, from the bytes that arrived.
+std::vector<double> rowsOf(const std::vector<char>& bytes) {
+    std::vector<double> rows(bytes.size() / sizeof(double));
+    if (!rows.empty())
         std::memcpy(rows.data(), bytes.data(), rows.size() * sizeof(double));
+    return rows;
+}
+
+// The particles in `rows` (as packRow writes them), sorted by ID, with `like`'s metadata and
+// dataset names. Takes the rows by value, so that a caller done with them moves them in and
+// a snapshot's staging holds one packed copy, not two.
+io::ParticleData unpackSorted(std::vector<double> rows, const io::ParticleData& like) {
+    const std::size_t per = doublesPerParticle(like);
+    const std::size_t n = rows.size() / per;
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), std::size_t(0));
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -123,9 +129,14 @@ private:
     std::uint64_t _last = 0;
 };
 
-// Sends each row of `rows` (`per` doubles each) to rank `dest[k]`; returns what arrives.
-std::vector<char> sendRows(const std::vector<double>& rows, std::size_t per,
-                           const std::vector<int>& dest, const Communicator& comm) {
+// Sends each row of `rows` (`per` doubles each) to rank `dest[k]`; returns what arrives. On
+// one rank every row stays where it is, so the rows come back untouched, without a copy; on
+// several, `rows` is freed once the send buffer is packed (the peak is send and receive
+// buffers, not three copies).
+std::vector<double> sendRows(std::vector<double> rows, std::size_t per,
+                             const std::vector<int>& dest, const Communicator& comm) {
+    if (comm.size() == 1)
+        return rows;
     const std::size_t n = dest.size(), ranks = comm.size(), row_bytes = per * sizeof(double);
     std::vector<std::size_t> counts(ranks, 0), offsets(ranks, 0);
     for (int r : dest)
@@ -137,8 +148,9 @@ std::vector<char> sendRows(const std::vector<double>& rows, std::size_t per,
         std::memcpy(send.data() + offsets[dest[k]], rows.data() + per * k, row_bytes);
         offsets[dest[k]] += row_bytes;
     }
+    std::vector<double>().swap(rows);
     std::vector<std::size_t> recv_counts;
-    return comm.exchange(send, counts, recv_counts);
+    return rowsOf(comm.exchange(send, counts, recv_counts));
 }
 
 } // namespace
@@ -150,6 +162,7 @@ io::ParticleData orderById(const io::ParticleData& local, const Communicator& co
         dest[i] = ranges.rankOf(local.ids[i]);
     io::ParticleData block =
         unpackSorted(sendRows(packRows(local), doublesPerParticle(local), dest, comm), local);
+    std::vector<int>().swap(dest);
     const auto counts = comm.allGather(static_cast<long long>(block.size()));
     block.offset = 0;
     block.total = 0;
@@ -163,11 +176,15 @@ io::ParticleData orderById(const io::ParticleData& local, const Communicator& co
 io::ParticleData gatherParticles(const io::ParticleData& local, const Communicator& comm) {
     // Rank 0 sorts what arrives, so `local` may be in any order (an orderById block arrives
     // sorted already, which the stable sort passes through quickly).
-    const std::vector<double> rows = packRows(local);
-    std::vector<char> bytes(rows.size() * sizeof(double));
-    if (!bytes.empty())
-        std::memcpy(bytes.data(), rows.data(), bytes.size());
-    io::ParticleData all = unpackSorted(comm.gatherToRoot(bytes), local);
+    std::vector<double> rows = packRows(local);
+    if (comm.size() > 1) {
+        std::vector<char> bytes(rows.size() * sizeof(double));
+        if (!bytes.empty())
+            std::memcpy(bytes.data(), rows.data(), bytes.size());
+        std::vector<double>().swap(rows);
+        rows = rowsOf(comm.gatherToRoot(bytes));
+    }
+    io::ParticleData all = unpackSorted(std::move(rows), local);
     all.offset = 0;
     all.total = 0;
     return all;
@@ -207,10 +224,10 @@ std::optional<std::int64_t> duplicateId(const std::vector<std::int64_t>& ids,
         std::memcpy(&rows[k], &ids[k], sizeof(double));
         dest[k] = ranges.rankOf(ids[k]);
     }
-    const std::vector<char> bytes = sendRows(rows, 1, dest, comm);
-    std::vector<std::int64_t> mine(bytes.size() / sizeof(std::int64_t));
+    const std::vector<double> arrived = sendRows(std::move(rows), 1, dest, comm);
+    std::vector<std::int64_t> mine(arrived.size());
     if (!mine.empty())
-        std::memcpy(mine.data(), bytes.data(), bytes.size());
+        std::memcpy(mine.data(), arrived.data(), arrived.size() * sizeof(double));
     std::sort(mine.begin(), mine.end());
     const auto dup = std::adjacent_find(mine.begin(), mine.end());
     // The smallest duplicate over all ranks, so that every rank reports the same one.
