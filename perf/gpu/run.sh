@@ -69,6 +69,9 @@ for candidate in python3 /usr/bin/python3; do
     fi
 done
 export OMP_PROC_BIND="${OMP_PROC_BIND:-false}"
+# The driver compiles the sm_80 PTX for a newer GPU; loading every module at start-up keeps
+# that compile out of the timed step loop (start-up is not timed).
+export CUDA_MODULE_LOADING="${CUDA_MODULE_LOADING:-EAGER}"
 nvidia-smi -L 2>/dev/null | tee "$report/device.txt" || echo "gpu: nvidia-smi not found" >&2
 nvcc --version | tail -2 | tee -a "$report/device.txt"
 
@@ -87,7 +90,7 @@ fi
 phase "billow, its unit and physics tests ($flavour build, -j $BILLOW_JOBS)"
 # scripts/build uses all cores; nvcc needs ~2 GB per job, which a GPU node has.
 "$root/scripts/build" "$flavour" billow billow_unit_tests billow_physics_tests
-if ldd "$bin/billow" | grep -q 'not found'; then
+if grep -q 'not found' <(ldd "$bin/billow"); then
     echo "gpu: libraries missing at run time:" >&2
     ldd "$bin/billow" | grep 'not found' >&2
     exit 1
@@ -106,7 +109,7 @@ for t in billow_unit_tests billow_physics_tests; do
     else
         failed=1
         echo "gpu: $t FAILED:"
-        grep -E '^\[  (FAILED|PASSED)  \]|Failure|rror' "$report/$t.log" | head -40
+        grep -m 40 -E '^\[  (FAILED|PASSED)  \]|Failure|rror' "$report/$t.log" || true
     fi
 done
 
@@ -159,8 +162,13 @@ for entry in "${benchmarks[@]}"; do
         continue
     fi
     rm -rf "$dir"
-    line=$(grep '^billow: timing:' <<<"$log")
-    particles=$(grep -oE '[0-9]+ particles' <<<"$log" | head -1 | cut -d' ' -f1)
+    line=$(grep '^billow: timing:' <<<"$log" || true)
+    particles=$(grep -m 1 -oE '[0-9]+ particles' <<<"$log" | cut -d' ' -f1 || true)
+    if [ -z "$line" ] || [ -z "$particles" ]; then
+        failed=1
+        echo "gpu: benchmark $name printed no timing line"
+        continue
+    fi
     # billow: timing: S s in N steps, U particle updates, R updates/s on ...; memory: B bytes/particle
     read -r seconds nsteps updates rate resident < <(sed -E \
         's/.*timing: ([0-9.e+]+) s in ([0-9]+) steps, ([0-9.e+]+) particle updates, ([0-9.e+]+) updates\/s.*memory: ([0-9]+) bytes.*/\1 \2 \3 \4 \5/' \
@@ -175,6 +183,6 @@ printf '%s\n' "$csv" >"$report/gpu_bench.csv"
 phase "done"
 echo
 cat "$report/device.txt"
-column -s, -t <"$report/gpu_bench.csv"
+column -s, -t <"$report/gpu_bench.csv" 2>/dev/null || cat "$report/gpu_bench.csv"
 [ -f "$report/agreement.txt" ] && cat "$report/agreement.txt"
 exit "$failed"
