@@ -162,7 +162,6 @@ io::ParticleData orderById(const io::ParticleData& local, const Communicator& co
         dest[i] = ranges.rankOf(local.ids[i]);
     io::ParticleData block =
         unpackSorted(sendRows(packRows(local), doublesPerParticle(local), dest, comm), local);
-    std::vector<int>().swap(dest);
     const auto counts = comm.allGather(static_cast<long long>(block.size()));
     block.offset = 0;
     block.total = 0;
