@@ -146,6 +146,7 @@ benchmarks=(
     "swift_sph_wc6_304|inputs/perf/swift_khi_3d.yaml|--set hydro.neighbours=304"
     "swift_mfm_cubic_56|inputs/perf/swift_khi_3d.yaml|--set hydro.scheme=mfm --set hydro.kernel=cubic_spline --set hydro.neighbours=56 --set mfm.riemann=hllc"
     "thesis_khi_3d_sph_wc6_295|inputs/khi/beck_2015_3d.yaml|--set output.snapshot_every=1000"
+    "thesis_khi_3d_sph_wc6_295_bits|inputs/khi/beck_2015_3d.yaml|--set output.snapshot_every=1000 --set hydro.neighbour_list=bits"
 )
 csv="benchmark,particles,steps,step_loop_s,s_per_step,updates,updates_per_s,s_per_full_update,resident_bytes_per_particle"
 for entry in "${benchmarks[@]}"; do

@@ -42,7 +42,9 @@ public:
         : _config(config), _deck(deck), _scheme(config),
           _driver(makeBox(config, ics), makeParticles(config, _scheme.fields(), ics),
                   config.hydro.search_skin, Scheme::criterion, Communicator::world(),
-                  config.parallel.imbalance),
+                  config.parallel.imbalance,
+                  config.hydro.neighbour_list == "bits" ? NeighborStorage::Bits
+                                                        : NeighborStorage::Indices),
           _integrator(_scheme, _driver, config.time) {
         checkSearchWidth();
         if (config.analysis.khi)

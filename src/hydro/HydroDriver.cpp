@@ -17,9 +17,9 @@ namespace billow {
 template <int Dim>
 HydroDriver<Dim>::HydroDriver(const Box<Dim>& box, ParticleSet<Dim> particles, double skin,
                               NeighborCriterion criterion, const Communicator& comm,
-                              double imbalance)
+                              double imbalance, NeighborStorage storage)
     : _box(box), _particles(std::move(particles)), _skin(skin), _criterion(criterion), _comm(comm),
-      _imbalance(imbalance) {}
+      _imbalance(imbalance), _storage(storage) {}
 
 namespace Impl {
 
@@ -210,8 +210,9 @@ void HydroDriver<Dim>::rebuildNeighbors(bool reorder) {
     const Index total = _particles.nTotal();
     _radius = ScalarView<>("billow::HydroDriver::radius", total);
     Impl::searchRadius<Dim>(_particles.h, _radius, total, factor);
-    _neighbors =
-        buildNeighborList<Dim>(_particles.x, _radius, n, total, grid, _criterion, _particles.id);
+    _neighbors = {}; // freed before the new list is built, which needs as much again
+    _neighbors = buildNeighborList<Dim>(_particles.x, _radius, n, total, grid, _criterion,
+                                        _particles.id, _storage);
     _x_built = VectorView<Dim>("billow::HydroDriver::xBuilt", n);
     Kokkos::deep_copy(_x_built, Kokkos::subview(_particles.x, std::make_pair(0, n), Kokkos::ALL));
     _h_built = ScalarView<>("billow::HydroDriver::hBuilt", n);
@@ -225,12 +226,12 @@ void HydroDriver<Dim>::distribute() {
     const Index n = _particles.nLocal();
     // Each particle weighs 1 + its pairs in the last list: the work of the passes.
     ScalarView<> weight("billow::HydroDriver::weight", n);
-    const bool listed = _neighbors.n_query == n && _neighbors.offsets.extent(0) > 0;
-    const auto offsets = _neighbors.offsets;
+    const bool listed = _neighbors.n_query == n && n > 0;
+    const auto list = _neighbors;
     Kokkos::parallel_for(
         "billow::HydroDriver::weight", Kokkos::RangePolicy<ExecSpace>(0, n),
         KOKKOS_LAMBDA(const Index i) {
-            weight(i) = 1.0 + (listed ? double(offsets(i + 1) - offsets(i)) : 0.0);
+            weight(i) = 1.0 + (listed ? double(listedCount(list, i)) : 0.0);
         });
     const auto work = deterministicSum<1>(
         "billow::HydroDriver::work", n,
@@ -323,7 +324,7 @@ std::size_t HydroDriver<Dim>::residentBytes() const {
     const auto& p = _particles;
     std::size_t bytes = bytesOf(p.x) + bytesOf(p.v) + bytesOf(p.m) + bytesOf(p.h) + bytesOf(p.id);
     p.forEachOptionalView([&](const auto& view, Field) { bytes += bytesOf(view); });
-    bytes += bytesOf(_neighbors.neighbors) + bytesOf(_neighbors.offsets);
+    bytes += _neighbors.bytes();
     bytes += bytesOf(_radius) + bytesOf(_x_built) + bytesOf(_h_built) + bytesOf(_halo.source) +
              bytesOf(_halo.image);
     return bytes;
@@ -371,16 +372,15 @@ void HydroDriver<Dim>::updateGhostsFor(FieldMask fields, const IndexView<>& rows
     // Flag each ghost some row has as a neighbour. Concurrent rows may flag the same ghost:
     // the stores are atomic, and the flags are the same whatever the order.
     Kokkos::View<int*, MemSpace> needed("billow::HydroDriver::neededGhosts", _halo.n_ghost);
-    const auto offsets = _neighbors.offsets;
-    const auto neighbors = _neighbors.neighbors;
+    const auto list = _neighbors;
     const Index n_local = _particles.nLocal();
     Kokkos::parallel_for(
         "billow::HydroDriver::flagGhosts", Kokkos::RangePolicy<ExecSpace>(0, rows.extent(0)),
         KOKKOS_LAMBDA(const Index k) {
-            const Index i = rows(k);
-            for (std::size_t e = offsets(i); e < offsets(i + 1); ++e)
-                if (neighbors(e) >= n_local)
-                    Kokkos::atomic_exchange(&needed(neighbors(e) - n_local), 1);
+            forEachListed(list, rows(k), [&](const Index j) {
+                if (j >= n_local)
+                    Kokkos::atomic_exchange(&needed(j - n_local), 1);
+            });
         });
     ExecSpace().fence();
     const HaloSubset subset = haloSubset(_halo, needed);

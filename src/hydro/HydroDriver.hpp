@@ -38,10 +38,12 @@ public:
     //! Symmetric when a pass needs every j with i inside j's support).
     //! `particles` are this rank's share of the initial particles (any share: the first
     //! list build moves each to the rank that owns its position). The domains are bisected
-    //! again when the heaviest rank's pair work exceeds `imbalance` times the mean.
+    //! again when the heaviest rank's pair work exceeds `imbalance` times the mean. `storage`
+    //! is the neighbour list's form (the same pairs in the same order either way).
     HydroDriver(const Box<Dim>& box, ParticleSet<Dim> particles, double skin,
                 NeighborCriterion criterion = NeighborCriterion::Gather,
-                const Communicator& comm = Communicator::world(), double imbalance = 1.1);
+                const Communicator& comm = Communicator::world(), double imbalance = 1.1,
+                NeighborStorage storage = NeighborStorage::Indices);
 
     //! The particles (locals then ghosts).
     ParticleSet<Dim>& particles() { return _particles; }
@@ -50,7 +52,7 @@ public:
     //! The box.
     const Box<Dim>& box() const { return _box; }
     //! The current neighbour list (rows: local particles).
-    const NeighborList<>& neighbors() const { return _neighbors; }
+    const NeighborList<Dim>& neighbors() const { return _neighbors; }
     //! The ranks.
     const Communicator& comm() const { return _comm; }
     //! The ranks' domains.
@@ -150,12 +152,13 @@ private:
     NeighborCriterion _criterion;
     const Communicator& _comm;
     double _imbalance;
+    NeighborStorage _storage;
     Decomposition<Dim> _domains;
     bool _decomposed = false;
     HaloPlan<Dim> _halo;
     std::size_t _ghost_rows_received = 0;
     std::size_t _ghost_rows_full = 0;
-    NeighborList<> _neighbors;
+    NeighborList<Dim> _neighbors;
     ScalarView<> _radius;
     VectorView<Dim> _x_built;
     ScalarView<> _h_built; // h when the list was built: its radii are 2 h (1 + skin)

@@ -23,13 +23,14 @@ struct SceneParams {
 
 //! `hydro:` scheme and smoothing kernel.
 struct HydroParams {
-    std::string scheme = "sph";          //!< hydro scheme
-    std::string kernel = "wendland_c6";  //!< smoothing kernel
-    double neighbours = 295.0;           //!< target neighbour number inside the support radius
-    double search_skin = 0.1;            //!< relative margin on the neighbour-search radius
-    std::string formulation = "entropy"; //!< evolved thermal variable: entropy | energy
-    double h_tolerance = 1e-4;           //!< relative tolerance on the neighbour number
-    int h_max_iterations = 50;           //!< iterations of the h solver before it gives up
+    std::string scheme = "sph";             //!< hydro scheme
+    std::string kernel = "wendland_c6";     //!< smoothing kernel
+    double neighbours = 295.0;              //!< target neighbour number inside the support radius
+    double search_skin = 0.1;               //!< relative margin on the neighbour-search radius
+    std::string neighbour_list = "indices"; //!< the list's form: indices | bits
+    std::string formulation = "entropy";    //!< evolved thermal variable: entropy | energy
+    double h_tolerance = 1e-4;              //!< relative tolerance on the neighbour number
+    int h_max_iterations = 50;              //!< iterations of the h solver before it gives up
 
     //! Reads `hydro`.
     static HydroParams read(Deck& deck);

@@ -82,4 +82,46 @@ struct CellGrid {
     }
 };
 
+//! The stencil of a cell as its x-rows: the cells within `reach` of it along each dimension,
+//! clipped at the grid's edges (so no cell is visited twice). Cells are stored x-fastest, so
+//! each x-row is one contiguous range of the cell order. Rows come in CellGrid::linear order.
+template <int Dim>
+struct StencilRows {
+    int lo[Dim], hi[Dim]; //!< the stencil's cell box, inclusive
+    int s[Dim];           //!< the current row (s[0] = lo[0])
+
+    StencilRows() = default;
+    //! The stencil of the cell at coordinates `c`; starts at its first row.
+    KOKKOS_INLINE_FUNCTION StencilRows(const CellGrid<Dim>& grid, const int* c) {
+        for (int d = 0; d < Dim; ++d) {
+            lo[d] = c[d] - grid.reach[d] > 0 ? c[d] - grid.reach[d] : 0;
+            hi[d] = c[d] + grid.reach[d] < grid.n[d] ? c[d] + grid.reach[d] : grid.n[d] - 1;
+            s[d] = lo[d];
+        }
+    }
+    //! The stencil of the cell with linear index `cell`.
+    KOKKOS_INLINE_FUNCTION StencilRows(const CellGrid<Dim>& grid, int cell) {
+        for (int d = 0; d < Dim; ++d) {
+            const int c = cell % grid.n[d];
+            cell /= grid.n[d];
+            lo[d] = c - grid.reach[d] > 0 ? c - grid.reach[d] : 0;
+            hi[d] = c + grid.reach[d] < grid.n[d] ? c + grid.reach[d] : grid.n[d] - 1;
+            s[d] = lo[d];
+        }
+    }
+    //! Linear index of the current row's first cell.
+    KOKKOS_INLINE_FUNCTION int firstCell(const CellGrid<Dim>& grid) const { return grid.linear(s); }
+    //! Cells in each row.
+    KOKKOS_INLINE_FUNCTION int rowCells() const { return hi[0] - lo[0] + 1; }
+    //! Moves to the next row (an odometer over dimensions 1..Dim-1); false past the last.
+    KOKKOS_INLINE_FUNCTION bool next() {
+        int d = 1;
+        while (d < Dim && ++s[d] > hi[d]) {
+            s[d] = lo[d];
+            ++d;
+        }
+        return d < Dim;
+    }
+};
+
 } // namespace billow

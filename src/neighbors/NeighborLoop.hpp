@@ -28,11 +28,9 @@ struct SelectedRows {
 };
 
 template <int Dim, class Pass, class Space, class Rows>
-void neighborTraversal(const std::string& label, const NeighborList<Space>& list,
+void neighborTraversal(const std::string& label, const NeighborList<Dim, Space>& list,
                        const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
                        const Pass& pass, const Rows& row_of, const Index n_rows) {
-    const auto offsets = list.offsets;
-    const auto neighbors = list.neighbors;
     Kokkos::parallel_for(
         label, Kokkos::RangePolicy<Space>(0, n_rows), KOKKOS_LAMBDA(const Index k) {
             const Index i = row_of(k);
@@ -41,8 +39,7 @@ void neighborTraversal(const std::string& label, const NeighborList<Space>& list
             double xi[Dim];
             for (int d = 0; d < Dim; ++d)
                 xi[d] = x(i, d);
-            for (std::size_t k = offsets(i); k < offsets(i + 1); ++k) {
-                const Index j = neighbors(k);
+            forEachListed(list, i, [&](const Index j) {
                 kernels::PairGeometry<Dim> pair;
                 pair.r2 = 0.0;
                 for (int d = 0; d < Dim; ++d) {
@@ -51,7 +48,7 @@ void neighborTraversal(const std::string& label, const NeighborList<Space>& list
                 }
                 pair.r = math::sqrt(pair.r2);
                 pass.interact(i, j, pair, acc);
-            }
+            });
             pass.finish(i, acc);
         });
 }
@@ -59,7 +56,7 @@ void neighborTraversal(const std::string& label, const NeighborList<Space>& list
 
 //! Runs `pass` over every row of `list`; `x` holds positions of locals and ghosts.
 template <int Dim, class Pass, class Space = ExecSpace>
-void neighborParallelFor(const std::string& label, const NeighborList<Space>& list,
+void neighborParallelFor(const std::string& label, const NeighborList<Dim, Space>& list,
                          const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
                          const Pass& pass) {
     Impl::neighborTraversal<Dim>(label, list, x, pass, Impl::AllRows{}, list.n_query);
@@ -67,7 +64,7 @@ void neighborParallelFor(const std::string& label, const NeighborList<Space>& li
 
 //! Runs `pass` over the rows listed in `rows` only (e.g. the active particles).
 template <int Dim, class Pass, class Space = ExecSpace>
-void neighborParallelFor(const std::string& label, const NeighborList<Space>& list,
+void neighborParallelFor(const std::string& label, const NeighborList<Dim, Space>& list,
                          const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
                          const Pass& pass,
                          const Kokkos::View<const Index*, typename Space::memory_space>& rows) {

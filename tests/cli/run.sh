@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # \brief The default deck runs and writes its outputs; results are bitwise independent of the
-# OpenMP thread count (deterministic gather loops and reductions).
+# OpenMP thread count (deterministic gather loops and reductions) and of the neighbour list's
+# form (hydro.neighbour_list).
 source "$(dirname "$0")/common.sh"
 
 "$billow" info > info.txt || fail "info failed"
@@ -24,6 +25,10 @@ grep -q $'\r' progress.log && fail "progress redraws with carriage returns when 
 steps=$(tail -1 one/diagnostics.csv | cut -d, -f2)
 [ "$steps" -ge 20 ] || fail "the thread comparison should cover at least 20 steps, ran $steps"
 same_results one two
+# The list's two forms hold the same pairs in the same order: the same results to the bit.
+OMP_NUM_THREADS=2 "$billow" run "${small[@]}" --set hydro.neighbour_list=bits \
+    --set output.directory=bits > bits.log || fail "run with a bit list failed: $(cat bits.log)"
+same_results one bits
 # The same for MFM (cubic spline, 32 neighbours): its flux pass is gather-form too.
 mfm=(--set hydro.scheme=mfm --set hydro.kernel=cubic_spline --set hydro.neighbours=32)
 OMP_NUM_THREADS=1 "$billow" run "${small[@]}" "${mfm[@]}" --set output.directory=mfm_one > mfm_one.log ||
@@ -33,6 +38,10 @@ OMP_NUM_THREADS=2 "$billow" run "${small[@]}" "${mfm[@]}" --set output.directory
 steps=$(tail -1 mfm_one/diagnostics.csv | cut -d, -f2)
 [ "$steps" -ge 20 ] || fail "the MFM thread comparison should cover at least 20 steps, ran $steps"
 same_results mfm_one mfm_two
+OMP_NUM_THREADS=2 "$billow" run "${small[@]}" "${mfm[@]}" --set hydro.neighbour_list=bits \
+    --set output.directory=mfm_bits > mfm_bits.log ||
+    fail "MFM run with a bit list failed: $(cat mfm_bits.log)"
+same_results mfm_one mfm_bits
 # A snapshot is a valid IC file: restart from it with the same deck.
 # Without time.begin the run continues at the snapshot's Time (2.0).
 "$billow" run "${small[@]}" --set output.directory=again \

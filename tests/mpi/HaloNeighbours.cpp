@@ -53,16 +53,15 @@ ParticleSet<Dim> slice(const HostParticles<Dim>& all, Index first, Index last) {
 // Each row of `driver`'s list as the IDs of its neighbours, in list order, keyed by row ID.
 template <int Dim>
 std::map<ParticleId, std::vector<ParticleId>> rowsById(const HydroDriver<Dim>& driver) {
-    const auto offsets =
-        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), driver.neighbors().offsets);
-    const auto neighbors =
-        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), driver.neighbors().neighbors);
+    const ListedRows listed = listedRows(driver.neighbors());
+    const auto& offsets = listed.offsets;
+    const auto& neighbors = listed.neighbors;
     const auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), driver.particles().id);
     std::map<ParticleId, std::vector<ParticleId>> rows;
     for (Index i = 0; i < driver.particles().nLocal(); ++i) {
         auto& row = rows[id(i)];
-        for (std::size_t k = offsets(i); k < offsets(i + 1); ++k)
-            row.push_back(id(neighbors(k)));
+        for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k)
+            row.push_back(id(neighbors[k]));
     }
     return rows;
 }
@@ -169,7 +168,7 @@ void checkAgainstOneRank(bool periodic, NeighborCriterion criterion, test::Layou
 // A pass over some rows refreshes exactly the ghosts in those rows' lists: each gets its
 // source's new value, and (on several ranks) every other ghost keeps its old one, so nothing
 // else travelled.
-TEST(MpiHalo, PassOverSomeRowsExchangesExactlyTheGhostsTheyNeed) {
+void checkGhostsOfSomeRows(const NeighborStorage storage) {
     const Communicator& comm = Communicator::world();
     const Index n = 1500;
     const auto full = test::makeParticles<3>(n, 1.0, 0.04, 0.12, test::Layout::Random, 11);
@@ -178,7 +177,8 @@ TEST(MpiHalo, PassOverSomeRowsExchangesExactlyTheGhostsTheyNeed) {
     box.length = {1.0, 1.0, 1.0};
     box.periodic = true;
     const Index first = n * comm.rank() / comm.size(), last = n * (comm.rank() + 1) / comm.size();
-    HydroDriver<3> driver(box, slice(all, first, last), 0.1, NeighborCriterion::Gather, comm);
+    HydroDriver<3> driver(box, slice(all, first, last), 0.1, NeighborCriterion::Gather, comm, 1.1,
+                          storage);
     driver.rebuildNeighbors();
     setMassById(driver, 1.0);
     driver.updateGhosts(FieldBit::Mass);
@@ -198,15 +198,14 @@ TEST(MpiHalo, PassOverSomeRowsExchangesExactlyTheGhostsTheyNeed) {
     driver.updateGhostsFor(FieldBit::Mass, rows);
     const std::size_t received = driver.ghostRowsReceived() - before;
 
-    const auto offsets =
-        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), driver.neighbors().offsets);
-    const auto neighbors =
-        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), driver.neighbors().neighbors);
+    const ListedRows listed = listedRows(driver.neighbors());
+    const auto& offsets = listed.offsets;
+    const auto& neighbors = listed.neighbors;
     std::vector<bool> needed(driver.particles().nGhost(), false);
     for (const Index i : chosen)
-        for (std::size_t k = offsets(i); k < offsets(i + 1); ++k)
-            if (neighbors(k) >= n_local)
-                needed[neighbors(k) - n_local] = true;
+        for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k)
+            if (neighbors[k] >= n_local)
+                needed[neighbors[k] - n_local] = true;
     const HostParticles<3> mine(driver.particles());
     std::size_t wrong = 0, stale = 0, n_needed = 0;
     for (Index g = 0; g < driver.particles().nGhost(); ++g) {
@@ -223,6 +222,13 @@ TEST(MpiHalo, PassOverSomeRowsExchangesExactlyTheGhostsTheyNeed) {
         EXPECT_EQ(stale, driver.particles().nGhost() - n_needed);
         EXPECT_LT(n_needed, static_cast<std::size_t>(driver.particles().nGhost()));
     }
+}
+
+TEST(MpiHalo, PassOverSomeRowsExchangesExactlyTheGhostsTheyNeed) {
+    checkGhostsOfSomeRows(NeighborStorage::Indices);
+}
+TEST(MpiHalo, PassOverSomeRowsOfABitListExchangesExactlyTheGhostsTheyNeed) {
+    checkGhostsOfSomeRows(NeighborStorage::Bits);
 }
 
 TEST(MpiHalo, RowsMatchOneRank3dPeriodic) {

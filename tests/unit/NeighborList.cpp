@@ -10,6 +10,7 @@
 #include <iterator>
 #include <tuple>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -31,7 +32,7 @@ constexpr int kIdentityImage(int dim) {
 
 template <int Dim, class Space>
 std::vector<Pair> billowPairs(ParticleSet<Dim>& p, const Box<Dim>& box, const Scenario& s,
-                              NeighborList<Space>* out = nullptr) {
+                              NeighborStorage storage, NeighborList<Dim, Space>* out = nullptr) {
     const double width = 2.0 * s.h_max;
     const auto plan = buildHaloPlan(p, box, width);
     updateGhosts(p, box, plan, FieldBit::Position | FieldBit::SmoothingLength);
@@ -47,15 +48,17 @@ std::vector<Pair> billowPairs(ParticleSet<Dim>& p, const Box<Dim>& box, const Sc
         hi[d] = s.L + width;
     }
     const auto grid = CellGrid<Dim>::make(lo, hi, width, 1 << 22);
-    auto list = buildNeighborList<Dim, Space>(p.x, radius, p.nLocal(), total, grid, s.criterion);
-    const auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.offsets);
-    const auto nbrs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.neighbors);
+    auto list = buildNeighborList<Dim, Space>(p.x, radius, p.nLocal(), total, grid, s.criterion, {},
+                                              storage);
+    const ListedRows rows = listedRows(list);
+    const auto& offsets = rows.offsets;
+    const auto& nbrs = rows.neighbors;
     const auto source = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.source);
     const auto image = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.image);
     std::vector<Pair> pairs;
     for (Index i = 0; i < p.nLocal(); ++i)
-        for (std::size_t k = offsets(i); k < offsets(i + 1); ++k) {
-            const Index j = nbrs(k);
+        for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+            const Index j = nbrs[k];
             if (j < p.nLocal())
                 pairs.emplace_back(i, j, kIdentityImage(Dim));
             else
@@ -118,19 +121,22 @@ void checkAgainstBruteForce(const Scenario& s) {
     box.periodic = s.periodic;
     std::vector<Pair> borderline;
     const auto expected = brutePairs<Dim>(p, s, borderline);
-    const auto found = billowPairs<Dim, ExecSpace>(p, box, s);
     ASSERT_GT(expected.size(), static_cast<std::size_t>(s.n)); // a meaningful test has pairs
-    std::vector<Pair> differ;
-    std::set_symmetric_difference(found.begin(), found.end(), expected.begin(), expected.end(),
-                                  std::back_inserter(differ));
-    if (std::is_same_v<MemSpace, Kokkos::HostSpace>) {
-        // Host back ends run the brute force's own arithmetic: the sets match exactly.
-        EXPECT_TRUE(differ.empty()) << differ.size() << " pairs differ";
-    } else {
-        for (const auto& pair : differ)
-            EXPECT_TRUE(std::binary_search(borderline.begin(), borderline.end(), pair))
-                << "pair (" << std::get<0>(pair) << ", " << std::get<1>(pair)
-                << ") differs and is not within round-off of the support radius";
+    for (const auto storage : {NeighborStorage::Indices, NeighborStorage::Bits}) {
+        SCOPED_TRACE(storage == NeighborStorage::Bits ? "bits" : "indices");
+        const auto found = billowPairs<Dim, ExecSpace>(p, box, s, storage);
+        std::vector<Pair> differ;
+        std::set_symmetric_difference(found.begin(), found.end(), expected.begin(), expected.end(),
+                                      std::back_inserter(differ));
+        if (std::is_same_v<MemSpace, Kokkos::HostSpace>) {
+            // Host back ends run the brute force's own arithmetic: the sets match exactly.
+            EXPECT_TRUE(differ.empty()) << differ.size() << " pairs differ";
+        } else {
+            for (const auto& pair : differ)
+                EXPECT_TRUE(std::binary_search(borderline.begin(), borderline.end(), pair))
+                    << "pair (" << std::get<0>(pair) << ", " << std::get<1>(pair)
+                    << ") differs and is not within round-off of the support radius";
+        }
     }
 }
 
@@ -182,21 +188,57 @@ TEST(NeighborList, MatchesBruteForce2dLatticePeriodicMixedH) {
         {900, 10.0, 0.35, 0.8, test::Layout::Lattice, true, NeighborCriterion::Symmetric});
 }
 
+// The list of a periodic 3D scenario in both forms: (bits, indices).
+std::pair<NeighborList<3, ExecSpace>, NeighborList<3, ExecSpace>> bothForms(const Scenario& s,
+                                                                            unsigned seed) {
+    auto p = test::makeParticles<3>(s.n, s.L, s.h_min, s.h_max, s.layout, seed);
+    Box<3> box{{{s.L, s.L, s.L}}, true};
+    NeighborList<3, ExecSpace> bits, indices;
+    billowPairs<3, ExecSpace>(p, box, s, NeighborStorage::Bits, &bits);
+    billowPairs<3, ExecSpace>(p, box, s, NeighborStorage::Indices, &indices);
+    return {bits, indices};
+}
+
+TEST(NeighborList, BitsAndIndicesHoldTheSameRowsInTheSameOrder) {
+    const auto [bits, indices] = bothForms(
+        {1500, 10.0, 0.4, 1.0, test::Layout::Random, true, NeighborCriterion::Symmetric}, 9);
+    ASSERT_EQ(bits.storage, NeighborStorage::Bits);
+    ASSERT_EQ(indices.storage, NeighborStorage::Indices);
+    ASSERT_EQ(bits.pairs(), indices.pairs());
+    const ListedRows a = listedRows(bits);
+    const ListedRows b = listedRows(indices);
+    EXPECT_EQ(a.offsets, b.offsets);
+    EXPECT_EQ(a.neighbors, b.neighbors);
+}
+
+TEST(NeighborList, BitsTakeAFractionOfTheIndices) {
+    // 92 neighbours per particle (lattice vectors shorter than 3 spacings) and ~450 stencil
+    // candidates: with the cell order and per-row words, ~80 bytes per particle against the
+    // indices' 368 (4 per entry) plus 8 for the row's offset.
+    const Index n = 8000;
+    const auto [bits, indices] =
+        bothForms({n, 10.0, 0.75, 0.75, test::Layout::Lattice, true, NeighborCriterion::Gather}, 3);
+    ASSERT_EQ(indices.pairs(), 92u * n);
+    EXPECT_EQ(indices.bytes(), 4 * indices.pairs() + 8u * (n + 1));
+    EXPECT_LT(3 * bits.bytes(), indices.bytes()) << bits.bytes() << " bytes";
+}
+
 #if defined(KOKKOS_ENABLE_SERIAL) && defined(KOKKOS_ENABLE_OPENMP)
 TEST(NeighborList, SerialAndOpenMPAgreeExactly) {
     const Scenario s{600, 10.0, 0.3, 0.6, test::Layout::Random, true, NeighborCriterion::Gather};
     auto p_serial = test::makeParticles<3>(s.n, s.L, s.h_min, s.h_max, s.layout, 5);
     auto p_openmp = test::makeParticles<3>(s.n, s.L, s.h_min, s.h_max, s.layout, 5);
     Box<3> box{{{s.L, s.L, s.L}}, true};
-    NeighborList<Kokkos::Serial> serial;
-    NeighborList<Kokkos::OpenMP> openmp;
-    billowPairs<3, Kokkos::Serial>(p_serial, box, s, &serial);
-    billowPairs<3, Kokkos::OpenMP>(p_openmp, box, s, &openmp);
+    NeighborList<3, Kokkos::Serial> serial;
+    NeighborList<3, Kokkos::OpenMP> openmp;
+    billowPairs<3, Kokkos::Serial>(p_serial, box, s, NeighborStorage::Bits, &serial);
+    billowPairs<3, Kokkos::OpenMP>(p_openmp, box, s, NeighborStorage::Bits, &openmp);
     ASSERT_EQ(serial.pairs(), openmp.pairs());
-    const auto a = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), serial.neighbors);
-    const auto b = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), openmp.neighbors);
+    const ListedRows a = listedRows(serial);
+    const ListedRows b = listedRows(openmp);
+    ASSERT_EQ(a.offsets, b.offsets);
     for (std::size_t k = 0; k < serial.pairs(); ++k)
-        ASSERT_EQ(a(k), b(k)) << "entry " << k;
+        ASSERT_EQ(a.neighbors[k], b.neighbors[k]) << "entry " << k;
 }
 #endif
 
