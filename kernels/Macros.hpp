@@ -1,4 +1,4 @@
-//! \brief Portability macros for header-only device code in kernels/.
+//! \brief Portability macros for host and device code (kernels/ and src/).
 #pragma once
 
 #include <Kokkos_Macros.hpp>

@@ -34,7 +34,7 @@ enum class NeighborCriterion {
 //! How a list keeps its rows (deck key hydro.neighbour_list).
 enum class NeighborStorage {
     Indices, //!< 32-bit indices in compressed rows: the faster pair loops on CPUs
-    Bits     //!< a bit per stencil candidate: 2-3 x less memory per particle
+    Bits     //!< a bit per stencil candidate: a list of ~1/7 the bytes, slower pair loops
 };
 
 //! Neighbours of particles [0, n_query), in one of the two forms of NeighborStorage.
@@ -72,35 +72,36 @@ struct NeighborList {
 namespace Impl {
 
 //! Decodes one row of a bit-form list, in list order, a batch of indices at a time (an
-//! index-form list's cursor is empty).
+//! index-form list's cursor is empty). "Stencil row" here is an x-row of cells of the row's
+//! stencil, a contiguous range of the cell order.
 template <int Dim, class Space>
 struct ListCursor {
-    const Index* offsets;       //!< the list's cell offsets
-    const Index* sorted;        //!< its cell order
-    const std::uint64_t* words; //!< the row's words
-    std::size_t n_words = 0;    //!< how many
-    std::size_t w = 0;          //!< the next word to decode
-    CellGrid<Dim> grid;         //!< the list's grid
-    StencilRows<Dim> rows;      //!< the stencil row of the next set bit (or an earlier one)
-    std::size_t row_end = 0;    //!< one past that row's last bit
-    std::ptrdiff_t shift = 0;   //!< bit t of that row is place t + shift of the cell order
+    const Index* cell_offsets;       //!< the list's cell offsets
+    const Index* sorted;             //!< its cell order
+    const std::uint64_t* words;      //!< the row's words
+    std::size_t n_words = 0;         //!< how many
+    std::size_t w = 0;               //!< the next word to decode
+    CellGrid<Dim> grid;              //!< the list's grid
+    StencilRows<Dim> stencil;        //!< the stencil row of the next set bit (or an earlier one)
+    std::size_t stencil_row_end = 0; //!< one past that stencil row's last bit
+    std::ptrdiff_t shift = 0;        //!< its bit t is place t + shift of the cell order
 
     KOKKOS_INLINE_FUNCTION ListCursor(const NeighborList<Dim, Space>& list, const Index i)
-        : offsets(list.cell_offsets.data()), sorted(list.sorted.data()), words(list.words.data()),
-          grid(list.grid) {
+        : cell_offsets(list.cell_offsets.data()), sorted(list.sorted.data()),
+          words(list.words.data()), grid(list.grid) {
         if (list.storage != NeighborStorage::Bits)
             return;
         words += list.row_words(i);
         n_words = list.row_words(i + 1) - list.row_words(i);
-        rows = StencilRows<Dim>(grid, list.row_cell(i));
-        enterRow(0);
+        stencil = StencilRows<Dim>(grid, list.row_cell(i));
+        enterStencilRow(0);
     }
 
     //! Makes the current stencil row start at bit `begin`.
-    KOKKOS_INLINE_FUNCTION void enterRow(const std::size_t begin) {
-        const int first = rows.firstCell(grid);
-        const Index place = offsets[first];
-        row_end = begin + (offsets[first + rows.rowCells()] - place);
+    KOKKOS_INLINE_FUNCTION void enterStencilRow(const std::size_t begin) {
+        const int first = stencil.firstCell(grid);
+        const Index place = cell_offsets[first];
+        stencil_row_end = begin + (cell_offsets[first + stencil.rowCells()] - place);
         shift = static_cast<std::ptrdiff_t>(place) - static_cast<std::ptrdiff_t>(begin);
     }
 
@@ -116,10 +117,10 @@ struct ListCursor {
             while (bits != 0) {
                 const std::size_t t = word_begin + lowestSetBit(bits);
                 bits &= bits - 1;
-                // A set bit lies inside the stencil, so the rows never run out here.
-                while (t >= row_end) {
-                    rows.next();
-                    enterRow(row_end);
+                // A set bit lies inside the stencil, so its rows never run out here.
+                while (t >= stencil_row_end) {
+                    stencil.next();
+                    enterStencilRow(stencil_row_end);
                 }
                 *out++ = sorted[static_cast<std::ptrdiff_t>(t) + shift];
             }
@@ -135,7 +136,8 @@ struct ListCursor {
 //! interleaved, the decoder's state and its mispredicted branches (a word's last bit, a
 //! stencil row's end) would cost the pair loop its registers and the pair work in flight.
 //! Always inlined: called, the pass' accumulator would live in memory, behind the visitor's
-//! reference.
+//! reference. The form is a run-time choice, one predictable branch per row: as a template
+//! parameter it would double every pass' instantiations for a knob that changes no result.
 template <int Dim, class Space, class Visit>
 KOKKOS_FORCEINLINE_FUNCTION void forEachListed(const NeighborList<Dim, Space>& list, const Index i,
                                                const Visit& visit) {
@@ -144,21 +146,22 @@ KOKKOS_FORCEINLINE_FUNCTION void forEachListed(const NeighborList<Dim, Space>& l
 #else
     constexpr int kBatch = 512; // a row of up to ~450 neighbours in one batch
 #endif
+    const bool bits = list.storage == NeighborStorage::Bits;
     Impl::ListCursor<Dim, Space> cursor(list, i);
     Index batch[kBatch];
     const Index* row = batch;
     int n;
-    if (list.storage == NeighborStorage::Indices) {
+    if (bits) {
+        n = cursor.template fill<kBatch>(batch);
+    } else {
         row = list.neighbors.data() + list.offsets(i);
         n = static_cast<int>(list.offsets(i + 1) - list.offsets(i));
-    } else {
-        n = cursor.template fill<kBatch>(batch);
     }
     while (n > 0) {
         for (int k = 0; k < n; ++k)
             visit(row[k]);
         row = batch;
-        n = cursor.template fill<kBatch>(batch);
+        n = bits ? cursor.template fill<kBatch>(batch) : 0;
     }
 }
 
@@ -212,13 +215,13 @@ template <int Dim, class XView, class RView, class IView, class Visit>
 KOKKOS_INLINE_FUNCTION void
 forEachCandidate(const double* xi, const double R_i, const int cell, const XView& xs,
                  const RView& rs, const NeighborCriterion criterion, const CellGrid<Dim>& grid,
-                 const IView& offsets, const Visit& visit) {
+                 const IView& cell_offsets, const Visit& visit) {
     const bool symmetric = criterion == NeighborCriterion::Symmetric;
     StencilRows<Dim> rows(grid, cell);
     do {
         const int first = rows.firstCell(grid);
-        const Index end = offsets(first + rows.rowCells());
-        for (Index k = offsets(first); k < end; ++k) {
+        const Index end = cell_offsets(first + rows.rowCells());
+        for (Index k = cell_offsets(first); k < end; ++k) {
             double r2 = 0.0;
             for (int d = 0; d < Dim; ++d) {
                 const double dx = xi[d] - xs(k, d);
@@ -233,12 +236,12 @@ forEachCandidate(const double* xi, const double R_i, const int cell, const XView
 //! Candidates in the stencil of the cell at coordinates `c` (i itself included).
 template <int Dim, class IView>
 KOKKOS_INLINE_FUNCTION std::size_t candidateCount(const int* c, const CellGrid<Dim>& grid,
-                                                  const IView& offsets) {
+                                                  const IView& cell_offsets) {
     StencilRows<Dim> rows(grid, c);
     std::size_t count = 0;
     do {
         const int first = rows.firstCell(grid);
-        count += offsets(first + rows.rowCells()) - offsets(first);
+        count += cell_offsets(first + rows.rowCells()) - cell_offsets(first);
     } while (rows.next());
     return count;
 }
@@ -325,11 +328,14 @@ buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space
         },
         list.n_pairs);
     Space().fence();
+    xs = {}; // the copies are done with: freed before the expansion allocates its rows
+    rs = {};
     if (storage == NeighborStorage::Indices) {
         NeighborList<Dim, Space> indexed;
         indexed.n_query = n_query;
-        indexed.n_pairs = list.n_pairs;
         std::tie(indexed.offsets, indexed.neighbors) = Impl::expandRows(list);
+        // Counted from the decoded rows, not copied from the fill's count: the two must agree.
+        indexed.n_pairs = indexed.neighbors.extent(0);
         return indexed;
     }
     return list;

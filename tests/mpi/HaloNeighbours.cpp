@@ -198,6 +198,9 @@ void checkGhostsOfSomeRows(const NeighborStorage storage) {
     driver.updateGhostsFor(FieldBit::Mass, rows);
     const std::size_t received = driver.ghostRowsReceived() - before;
 
+    // The ghosts the rows need, from the decoded list (the decoder itself is checked against
+    // a stencil enumeration in tests/unit/NeighborList.cpp): this checks the flagging and the
+    // subset exchange.
     const ListedRows listed = listedRows(driver.neighbors());
     const auto& offsets = listed.offsets;
     const auto& neighbors = listed.neighbors;

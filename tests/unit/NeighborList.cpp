@@ -32,7 +32,8 @@ constexpr int kIdentityImage(int dim) {
 
 template <int Dim, class Space>
 std::vector<Pair> billowPairs(ParticleSet<Dim>& p, const Box<Dim>& box, const Scenario& s,
-                              NeighborStorage storage, NeighborList<Dim, Space>* out = nullptr) {
+                              NeighborStorage storage, NeighborList<Dim, Space>* out = nullptr,
+                              ScalarView<>* radius_out = nullptr) {
     const double width = 2.0 * s.h_max;
     const auto plan = buildHaloPlan(p, box, width);
     updateGhosts(p, box, plan, FieldBit::Position | FieldBit::SmoothingLength);
@@ -67,6 +68,8 @@ std::vector<Pair> billowPairs(ParticleSet<Dim>& p, const Box<Dim>& box, const Sc
     std::sort(pairs.begin(), pairs.end());
     if (out)
         *out = list;
+    if (radius_out)
+        *radius_out = radius;
     return pairs;
 }
 
@@ -199,6 +202,67 @@ std::pair<NeighborList<3, ExecSpace>, NeighborList<3, ExecSpace>> bothForms(cons
     return {bits, indices};
 }
 
+// Checks every row of a periodic 3D scenario's bit list against a reference that enumerates
+// the row's stencil on the host, candidate by candidate, without the bits: the decoder must
+// give exactly these neighbours in exactly this order, with the host batch (512) and with the
+// devices' (64). Returns the longest row. (Symmetric criterion.)
+std::size_t checkDecodedRows(const Scenario& s, unsigned seed) {
+    auto p = test::makeParticles<3>(s.n, s.L, s.h_min, s.h_max, s.layout, seed);
+    Box<3> box{{{s.L, s.L, s.L}}, true};
+    NeighborList<3, ExecSpace> list;
+    ScalarView<> radius;
+    billowPairs<3, ExecSpace>(p, box, s, NeighborStorage::Bits, &list, &radius);
+    const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.x);
+    const auto R = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), radius);
+    const auto cells = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.cell_offsets);
+    const auto sorted = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.sorted);
+    const auto row_cell = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.row_cell);
+    const ListedRows decoded = listedRows(list);
+    EXPECT_EQ(decoded.neighbors.size(), list.pairs());
+    std::size_t longest = 0;
+    for (Index i = 0; i < s.n; ++i) {
+        std::vector<Index> expected;
+        StencilRows<3> stencil(list.grid, row_cell(i));
+        do {
+            const int first = stencil.firstCell(list.grid);
+            for (Index k = cells(first); k < cells(first + stencil.rowCells()); ++k) {
+                const Index j = sorted(k);
+                double r2 = 0.0;
+                for (int d = 0; d < 3; ++d)
+                    r2 += (x(i, d) - x(j, d)) * (x(i, d) - x(j, d));
+                const double Rij = std::max(R(i), R(j)); // the Symmetric criterion
+                if (j != i && r2 < Rij * Rij)
+                    expected.push_back(j);
+            }
+        } while (stencil.next());
+        longest = std::max(longest, expected.size());
+        const std::vector<Index> row(decoded.neighbors.begin() + decoded.offsets[i],
+                                     decoded.neighbors.begin() + decoded.offsets[i + 1]);
+        EXPECT_EQ(row, expected) << "row " << i;
+        if constexpr (std::is_same_v<MemSpace, Kokkos::HostSpace>) {
+            Impl::ListCursor<3, ExecSpace> cursor(list, i);
+            std::vector<Index> small;
+            Index batch[64];
+            for (int n = cursor.fill<64>(batch); n > 0; n = cursor.fill<64>(batch))
+                small.insert(small.end(), batch, batch + n);
+            EXPECT_EQ(small, expected) << "row " << i << ", batches of 64";
+        }
+    }
+    return longest;
+}
+
+TEST(NeighborList, BitsDecodeToTheStencilCandidatesInCellOrder) {
+    if (!std::is_same_v<MemSpace, Kokkos::HostSpace>)
+        GTEST_SKIP() << "the reference repeats the host's arithmetic (a device may fuse it)";
+    // Mixed h and random positions: empty cells and stencil rows, rows of one word and more.
+    checkDecodedRows(
+        {1500, 10.0, 0.4, 1.0, test::Layout::Random, true, NeighborCriterion::Symmetric}, 21);
+    // Supports wider than half the box: rows longer than a host batch.
+    const std::size_t longest = checkDecodedRows(
+        {300, 4.0, 1.0, 1.6, test::Layout::Random, true, NeighborCriterion::Symmetric}, 22);
+    EXPECT_GT(longest, 512u);
+}
+
 TEST(NeighborList, BitsAndIndicesHoldTheSameRowsInTheSameOrder) {
     const auto [bits, indices] = bothForms(
         {1500, 10.0, 0.4, 1.0, test::Layout::Random, true, NeighborCriterion::Symmetric}, 9);
@@ -236,6 +300,7 @@ TEST(NeighborList, SerialAndOpenMPAgreeExactly) {
     ASSERT_EQ(serial.pairs(), openmp.pairs());
     const ListedRows a = listedRows(serial);
     const ListedRows b = listedRows(openmp);
+    ASSERT_EQ(a.neighbors.size(), serial.pairs());
     ASSERT_EQ(a.offsets, b.offsets);
     for (std::size_t k = 0; k < serial.pairs(); ++k)
         ASSERT_EQ(a.neighbors[k], b.neighbors[k]) << "entry " << k;
