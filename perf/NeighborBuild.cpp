@@ -77,7 +77,7 @@ void neighborBuild(benchmark::State& state) {
             buildNeighborList<3, Space>(s.particles.x, s.radius, s.n_local, s.particles.nTotal(),
                                         s.grid, NeighborCriterion::Gather);
         pairs = list.pairs();
-        benchmark::DoNotOptimize(list.words.data());
+        benchmark::DoNotOptimize(list.neighbors.data()); // the default form: indices
     }
     state.counters["particles_per_s"] = benchmark::Counter(
         static_cast<double>(s.n_local), benchmark::Counter::kIsIterationInvariantRate);

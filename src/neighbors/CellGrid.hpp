@@ -92,20 +92,21 @@ struct StencilRows {
 
     StencilRows() = default;
     //! The stencil of the cell at coordinates `c`; starts at its first row.
-    KOKKOS_INLINE_FUNCTION StencilRows(const CellGrid<Dim>& grid, const int* c) {
+    KOKKOS_INLINE_FUNCTION StencilRows(const CellGrid<Dim>& grid, const int* c) { clip(grid, c); }
+    //! The stencil of the cell with linear index `cell` (CellGrid::linear's inverse first).
+    KOKKOS_INLINE_FUNCTION StencilRows(const CellGrid<Dim>& grid, int cell) {
+        int c[Dim];
+        for (int d = 0; d < Dim; ++d) {
+            c[d] = cell % grid.n[d];
+            cell /= grid.n[d];
+        }
+        clip(grid, c);
+    }
+    //! The cells within reach of `c`, clipped at the grid's edges; the first row.
+    KOKKOS_INLINE_FUNCTION void clip(const CellGrid<Dim>& grid, const int* c) {
         for (int d = 0; d < Dim; ++d) {
             lo[d] = c[d] - grid.reach[d] > 0 ? c[d] - grid.reach[d] : 0;
             hi[d] = c[d] + grid.reach[d] < grid.n[d] ? c[d] + grid.reach[d] : grid.n[d] - 1;
-            s[d] = lo[d];
-        }
-    }
-    //! The stencil of the cell with linear index `cell`.
-    KOKKOS_INLINE_FUNCTION StencilRows(const CellGrid<Dim>& grid, int cell) {
-        for (int d = 0; d < Dim; ++d) {
-            const int c = cell % grid.n[d];
-            cell /= grid.n[d];
-            lo[d] = c - grid.reach[d] > 0 ? c - grid.reach[d] : 0;
-            hi[d] = c + grid.reach[d] < grid.n[d] ? c + grid.reach[d] : grid.n[d] - 1;
             s[d] = lo[d];
         }
     }
