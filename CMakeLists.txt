@@ -14,6 +14,8 @@ option(BILLOW_ENABLE_TESTS "Build the test suite" ON)
 option(BILLOW_ENABLE_BENCHMARKS "Build the benchmarks in perf/" ON)
 option(BILLOW_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BILLOW_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
+option(BILLOW_NATIVE "Compile for this machine's CPU (-march=native): the pair loops' lanes \
+vectorise with its gathers; OFF for a binary that runs on any x86-64" ON)
 
 find_package(Kokkos 3.4 REQUIRED)
 find_package(MPI REQUIRED COMPONENTS C)
@@ -40,6 +42,13 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT Kokkos_ENABLE_CUDA)
   # square root with a compare and a library call: the pair loops' 1-2 per pair. Results are
   # the same bits (docs/performance.md: SPH step -6%, MFM -3%, medians of 3 alternating runs).
   target_compile_options(billow_warnings INTERFACE $<$<CONFIG:Release>:-fno-math-errno>)
+  # No multiply-add fused that the source does not write: the same bits whatever the vector
+  # width (SSE2, AVX2, AVX-512), with or without BILLOW_NATIVE, and in the pair loops' lane form
+  # as one pair at a time (src/neighbors/NeighborLoop.hpp).
+  target_compile_options(billow_warnings INTERFACE -ffp-contract=off)
+  if(BILLOW_NATIVE)
+    target_compile_options(billow_warnings INTERFACE -march=native)
+  endif()
 endif()
 if(Kokkos_ENABLE_CUDA)
   # nvcc only warns when device code calls a host function, which then fails at run time on a
@@ -195,6 +204,12 @@ target_include_directories(billow_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(billow_core PUBLIC billow::kernels yaml-cpp ${HDF5_C_LIBRARIES} MPI::MPI_C
                                   PRIVATE billow_warnings)
 target_compile_definitions(billow_core PRIVATE BILLOW_VERSION="${PROJECT_VERSION}")
+if(BILLOW_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports a use of an uninitialised vector inside Eigen's AVX-512 matrix-vector
+  # product (avx512fintrin.h), a known false positive of its inlined intrinsics.
+  set_source_files_properties(src/analysis/ErfFit.cpp PROPERTIES COMPILE_OPTIONS
+                                                                 -Wno-maybe-uninitialized)
+endif()
 
 add_executable(billow src/app/main.cpp)
 target_link_libraries(billow PRIVATE billow::core billow_warnings)

@@ -19,6 +19,7 @@ add_executable(billow_unit_tests
   unit/SmoothingKernels.cpp
   unit/CellSort.cpp
   unit/NeighborList.cpp
+  unit/PairLanes.cpp
   unit/Halo.cpp
   unit/Deck.cpp
   unit/Snapshot.cpp

@@ -85,19 +85,36 @@ struct MfmVolumePass {
                 a.E[r][c] = 0.0;
     }
 
-    //! Adds particle j; W and dW/dh vanish beyond the support, so the list's padding returns.
-    KOKKOS_INLINE_FUNCTION void interact(int i, int j, const PairGeometry<Dim>& pair,
-                                         Accumulator& a) const {
-        (void)i;
-        (void)j;
-        if (pair.r * a.inv_H >= 1.0)
-            return;
-        const auto k = Kernel::valuesAt(pair.r, a.inv_H);
-        a.n += k.W;
-        a.dn_dh += k.dWdh;
+    //! Pair terms of `L` neighbours at a time (the lane form of NeighborLoop.hpp).
+    template <int L>
+    struct Lanes {
+        double W[L], dWdh[L];  //!< the kernel and its h-derivative
+        double E[Dim][Dim][L]; //!< (x_j - x_i)(x_j - x_i)^T W
+    };
+
+    //! Lane l: particle j. W and dW/dh vanish beyond the support: there u is clamped to 1,
+    //! where they are zero, and the lane adds nothing.
+    template <int L>
+    KOKKOS_INLINE_FUNCTION void pairTerms(const Accumulator& a, const int,
+                                          const PairGeometry<Dim>& pair, Lanes<L>& t,
+                                          const int l) const {
+        const double u = pair.r * a.inv_H;
+        const auto k = Kernel::valuesInside(u < 1.0 ? u : 1.0, a.inv_H);
+        t.W[l] = k.W;
+        t.dWdh[l] = k.dWdh;
         for (int r = 0; r < Dim; ++r)
             for (int c = 0; c < Dim; ++c)
-                a.E[r][c] += pair.dx[r] * pair.dx[c] * k.W;
+                t.E[r][c][l] = pair.dx[r] * pair.dx[c] * k.W;
+    }
+
+    //! Adds lane l to the sums, in list order (a zero leaves them unchanged: none is -0).
+    template <int L>
+    KOKKOS_INLINE_FUNCTION static void addTerms(const Lanes<L>& t, const int l, Accumulator& a) {
+        a.n += t.W[l];
+        a.dn_dh += t.dWdh[l];
+        for (int r = 0; r < Dim; ++r)
+            for (int c = 0; c < Dim; ++c)
+                a.E[r][c] += t.E[r][c][l];
     }
 
     //! Accepts h and stores rho_i and B_i, or proposes the next h.
@@ -156,23 +173,40 @@ struct MfmGradientPass {
         }
     }
 
-    //! Adds particle j.
-    KOKKOS_INLINE_FUNCTION void interact(int i, int j, const PairGeometry<Dim>& pair,
-                                         Accumulator& a) const {
-        (void)i;
-        const double W = Kernel::WAt(pair.r, a.inv_H_i);
-        if (W == 0.0)
-            return;
+    //! Pair terms of `L` neighbours at a time (the lane form of NeighborLoop.hpp).
+    template <int L>
+    struct Lanes {
+        double s_rho[Dim][L], s_P[Dim][L], s_v[Dim][Dim][L]; //!< (f_j - f_i)(x_j - x_i) W
+    };
+
+    //! Lane l: particle j. Beyond the support W is zero, and so is every term of the lane.
+    template <int L>
+    KOKKOS_INLINE_FUNCTION void pairTerms(const Accumulator& a, const int j,
+                                          const PairGeometry<Dim>& pair, Lanes<L>& t,
+                                          const int l) const {
+        const double u = pair.r * a.inv_H_i;
+        const double W = Kernel::valuesInside(u < 1.0 ? u : 1.0, a.inv_H_i).W;
         const double d_rho = (rho(j) - a.rho_i) * W, d_P = (P(j) - a.P_i) * W;
         double d_v[Dim];
         for (int d = 0; d < Dim; ++d)
             d_v[d] = (v(j, d) - a.v_i[d]) * W;
         for (int e = 0; e < Dim; ++e) {
             const double x_ji = -pair.dx[e]; // x_j - x_i
-            a.s_rho[e] += d_rho * x_ji;
-            a.s_P[e] += d_P * x_ji;
+            t.s_rho[e][l] = d_rho * x_ji;
+            t.s_P[e][l] = d_P * x_ji;
             for (int d = 0; d < Dim; ++d)
-                a.s_v[d][e] += d_v[d] * x_ji;
+                t.s_v[d][e][l] = d_v[d] * x_ji;
+        }
+    }
+
+    //! Adds lane l to the sums, in list order (a zero leaves them unchanged: none is -0).
+    template <int L>
+    KOKKOS_INLINE_FUNCTION static void addTerms(const Lanes<L>& t, const int l, Accumulator& a) {
+        for (int e = 0; e < Dim; ++e) {
+            a.s_rho[e] += t.s_rho[e][l];
+            a.s_P[e] += t.s_P[e][l];
+            for (int d = 0; d < Dim; ++d)
+                a.s_v[d][e] += t.s_v[d][e][l];
         }
     }
 

@@ -91,25 +91,43 @@ struct MfmLimiterPass {
         }
     }
 
-    //! Adds neighbour j inside i's support.
-    KOKKOS_INLINE_FUNCTION void interact(int i, int j, const PairGeometry<Dim>& pair,
-                                         Accumulator& a) const {
-        (void)i;
-        if (!(pair.r < 2.0 * a.h_i) || !(pair.r > 0.0))
-            return;
-        double phi_j[Q];
-        phi_j[0] = rho(j);
-        phi_j[1] = P(j);
+    //! Pair terms of `L` neighbours at a time (the lane form of NeighborLoop.hpp).
+    template <int L>
+    struct Lanes {
+        double phi[Q][L];   //!< phi_j
+        double delta[Q][L]; //!< Delta phi_ij = grad phi_i . (x_face - x_i)
+        bool counts[L];     //!< j inside i's support and apart from i
+    };
+
+    //! Lane l: neighbour j, counted only inside i's support.
+    template <int L>
+    KOKKOS_INLINE_FUNCTION void pairTerms(const Accumulator& a, const int j,
+                                          const PairGeometry<Dim>& pair, Lanes<L>& t,
+                                          const int l) const {
+        t.counts[l] = (pair.r < 2.0 * a.h_i) & (pair.r > 0.0); // & : no branch
+        t.phi[0][l] = rho(j);
+        t.phi[1][l] = P(j);
         for (int d = 0; d < Dim; ++d)
-            phi_j[2 + d] = v(j, d);
+            t.phi[2 + d][l] = v(j, d);
         // Offset of the face from x_i: f (x_j - x_i), with pair.dx = x_i - x_j.
         const double f = faceFraction(a.h_i, h(j));
         for (int q = 0; q < Q; ++q) {
             double delta = 0.0;
             for (int d = 0; d < Dim; ++d)
                 delta -= a.grad[q][d] * f * pair.dx[d];
-            a.phi_min[q] = phi_j[q] < a.phi_min[q] ? phi_j[q] : a.phi_min[q];
-            a.phi_max[q] = phi_j[q] > a.phi_max[q] ? phi_j[q] : a.phi_max[q];
+            t.delta[q][l] = delta;
+        }
+    }
+
+    //! Adds lane l to the extremes.
+    template <int L>
+    KOKKOS_INLINE_FUNCTION static void addTerms(const Lanes<L>& t, const int l, Accumulator& a) {
+        if (!t.counts[l])
+            return;
+        for (int q = 0; q < Q; ++q) {
+            const double phi_j = t.phi[q][l], delta = t.delta[q][l];
+            a.phi_min[q] = phi_j < a.phi_min[q] ? phi_j : a.phi_min[q];
+            a.phi_max[q] = phi_j > a.phi_max[q] ? phi_j : a.phi_max[q];
             a.d_min[q] = delta < a.d_min[q] ? delta : a.d_min[q];
             a.d_max[q] = delta > a.d_max[q] ? delta : a.d_max[q];
         }

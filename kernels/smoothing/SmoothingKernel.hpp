@@ -64,7 +64,12 @@ struct SmoothingKernel {
     //! division out of the loop over neighbours (divisions dominate a pair's cost).
     BILLOW_FUNCTION static double dWdrAt(double r, double inv_H) {
         const double u = r * inv_H;
-        return u < 1.0 ? norm * inversePower(inv_H) * inv_H * Def::template dw<Dim>(u) : 0.0;
+        return u < 1.0 ? dWdrInside(u, inv_H) : 0.0;
+    }
+
+    //! dWdrAt for u = r / H in [0, 1] without the branch (see valuesInside).
+    BILLOW_FUNCTION static double dWdrInside(double u, double inv_H) {
+        return norm * inversePower(inv_H) * inv_H * Def::template dw<Dim>(u);
     }
 
     //! Derivative with respect to the smoothing length, dW/dh = -(d W + r dW/dr) / h.
@@ -86,6 +91,13 @@ struct SmoothingKernel {
         const double u = r * inv_H;
         if (u >= 1.0)
             return {0.0, 0.0, 0.0};
+        return valuesInside(u, inv_H);
+    }
+
+    //! valuesAt for u = r / H in [0, 1] without the branch: every shape vanishes at u = 1
+    //! with its derivative, so a caller that clamps u to 1 gets zeros beyond the support. The
+    //! form the lane loops vectorise (NeighborLoop.hpp), equal to valuesAt bit for bit inside.
+    BILLOW_FUNCTION static KernelValues valuesInside(double u, double inv_H) {
         const double c = norm * inversePower(inv_H);
         const double w = Def::template w<Dim>(u);
         const double dw = Def::template dw<Dim>(u);

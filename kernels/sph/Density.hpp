@@ -75,50 +75,85 @@ struct SphDensityPass {
         a.v_sig = a.c_i;
     }
 
-    //! Adds particle j. Every term carries W, dW/dr or dW/dh, which vanish beyond i's support,
-    //! so the list's padding beyond it returns at once.
-    KOKKOS_INLINE_FUNCTION void interact(int i, int j, const PairGeometry<Dim>& pair,
-                                         Accumulator& a) const {
-        if (pair.r * a.inv_H >= 1.0)
-            return;
-        const auto k = Kernel::valuesAt(pair.r, a.inv_H);
+    //! Pair terms of `L` neighbours at a time (the lane form of NeighborLoop.hpp): pairTerms
+    //! fills lane l, without a branch so that the lanes vectorise, and addTerms adds lane l to
+    //! the sums in list order, so the sums are those of a loop over one pair at a time.
+    template <int L>
+    struct Lanes {
+        double W[L], dWdh[L];   //!< the kernel and its h-derivative (number density)
+        double mW[L], mdWdh[L]; //!< the same weighted by m_j (mass density)
+        double RW[L];           //!< sign(div v_j) m_j W (eq. 2.15)
+        double div[L];          //!< m_j (v_j - v_i) . grad W
+        double curl[3][L];      //!< m_j (v_j - v_i) x grad W
+        double grad_u[Dim][L];  //!< m_j (u_j - u_i) grad W (conduction only)
+        double v_sig[L];        //!< the switch's pair signal speed (0 where it does not count)
+    };
+
+    //! Lane l: the terms of j. Every term carries W, dW/dr or dW/dh, which vanish beyond i's
+    //! support: there u is clamped to 1, where they are zero, and the lane adds nothing.
+    template <int L>
+    KOKKOS_INLINE_FUNCTION void pairTerms(const Accumulator& a, const int j,
+                                          const PairGeometry<Dim>& pair, Lanes<L>& t,
+                                          const int l) const {
+        const double u_ij = pair.r * a.inv_H;
+        const auto k = Kernel::valuesInside(u_ij < 1.0 ? u_ij : 1.0, a.inv_H);
         const double m_j = m(j);
-        a.n += k.W;
-        a.dn_dh += k.dWdh;
-        a.rho += m_j * k.W;
-        a.drho_dh += m_j * k.dWdh;
-        a.R += (div_previous(j) < 0.0 ? -m_j : m_j) * k.W;
-        if (pair.r > 0.0) {
-            // grad_i W_ij = dW/dr r_ij / r with r_ij = x_i - x_j; one division per pair.
-            const double inv_r = 1.0 / pair.r;
-            const double F = k.dWdr * inv_r;
-            double dv[Dim];
-            double dv_dot = 0.0;
-            for (int d = 0; d < Dim; ++d) {
-                dv[d] = v(j, d) - a.vi[d];
-                dv_dot += dv[d] * pair.dx[d];
-            }
-            a.div += m_j * F * dv_dot;
-            // Cullen & Dehnen's signal speed, over j inside i's support; w_ij = -dv.dx / r.
-            if (k.W > 0.0) {
-                const double w = -dv_dot * inv_r;
-                const double vs = 0.5 * (a.c_i + c(j)) - (w < 0.0 ? w : 0.0);
-                a.v_sig = vs > a.v_sig ? vs : a.v_sig;
-            }
-            if constexpr (Dim == 2) {
-                a.curl[2] += m_j * F * (dv[0] * pair.dx[1] - dv[1] * pair.dx[0]);
-            } else if constexpr (Dim == 3) {
-                a.curl[0] += m_j * F * (dv[1] * pair.dx[2] - dv[2] * pair.dx[1]);
-                a.curl[1] += m_j * F * (dv[2] * pair.dx[0] - dv[0] * pair.dx[2]);
-                a.curl[2] += m_j * F * (dv[0] * pair.dx[1] - dv[1] * pair.dx[0]);
-            }
-            if constexpr (Conduction) {
-                const double du = m_j * (u(j) - a.u_i) * F;
-                for (int d = 0; d < Dim; ++d)
-                    a.grad_u[d] += du * pair.dx[d];
-            }
+        t.W[l] = k.W;
+        t.dWdh[l] = k.dWdh;
+        t.mW[l] = m_j * k.W;
+        t.mdWdh[l] = m_j * k.dWdh;
+        t.RW[l] = (div_previous(j) < 0.0 ? -m_j : m_j) * k.W;
+        // grad_i W_ij = dW/dr r_ij / r with r_ij = x_i - x_j; one division per pair. At r = 0
+        // (i itself) dW/dr is zero, and the divisor 1 keeps the lane finite.
+        const bool apart = pair.r > 0.0;
+        const double inv_r = 1.0 / (apart ? pair.r : 1.0);
+        const double F = k.dWdr * inv_r;
+        double dv[Dim];
+        double dv_dot = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+            dv[d] = v(j, d) - a.vi[d];
+            dv_dot += dv[d] * pair.dx[d];
         }
-        (void)i;
+        t.div[l] = m_j * F * dv_dot;
+        // Cullen & Dehnen's signal speed, over j inside i's support; w_ij = -dv.dx / r.
+        const double w = -dv_dot * inv_r;
+        const double vs = 0.5 * (a.c_i + c(j)) - (w < 0.0 ? w : 0.0);
+        t.v_sig[l] = apart && k.W > 0.0 ? vs : 0.0;
+        t.curl[0][l] = 0.0;
+        t.curl[1][l] = 0.0;
+        if constexpr (Dim == 2) {
+            t.curl[2][l] = m_j * F * (dv[0] * pair.dx[1] - dv[1] * pair.dx[0]);
+        } else if constexpr (Dim == 3) {
+            t.curl[0][l] = m_j * F * (dv[1] * pair.dx[2] - dv[2] * pair.dx[1]);
+            t.curl[1][l] = m_j * F * (dv[2] * pair.dx[0] - dv[0] * pair.dx[2]);
+            t.curl[2][l] = m_j * F * (dv[0] * pair.dx[1] - dv[1] * pair.dx[0]);
+        } else {
+            t.curl[2][l] = 0.0;
+        }
+        if constexpr (Conduction) {
+            const double du = m_j * (u(j) - a.u_i) * F;
+            for (int d = 0; d < Dim; ++d)
+                t.grad_u[d][l] = du * pair.dx[d];
+        }
+    }
+
+    //! Adds lane l to the sums. A lane beyond the support adds zeros, which leave every sum
+    //! as it was (none of them is -0: each starts at +0 or a non-zero self term).
+    template <int L>
+    KOKKOS_INLINE_FUNCTION static void addTerms(const Lanes<L>& t, const int l, Accumulator& a) {
+        a.n += t.W[l];
+        a.dn_dh += t.dWdh[l];
+        a.rho += t.mW[l];
+        a.drho_dh += t.mdWdh[l];
+        a.R += t.RW[l];
+        a.div += t.div[l];
+        for (int axis = 0; axis < 3; ++axis)
+            a.curl[axis] += t.curl[axis][l];
+        if constexpr (Conduction) {
+            for (int d = 0; d < Dim; ++d)
+                a.grad_u[d] += t.grad_u[d][l];
+        }
+        a.v_sig = t.v_sig[l] > a.v_sig ? t.v_sig[l] : a.v_sig;
     }
 
     //! Accepts h and stores the density quantities, or proposes the next h.

@@ -103,22 +103,38 @@ struct SphForcePass {
         }
     }
 
-    //! Adds the pair (i, j).
-    KOKKOS_INLINE_FUNCTION void interact(int i, int j, const PairGeometry<Dim>& pair,
-                                         Accumulator& a) const {
-        (void)i;
-        if (!(pair.r > 0.0))
-            return;
-        // Outside both supports (the list's padding): leave before any division.
-        if (pair.r * a.inv_H_i >= 1.0 && pair.r >= Kernel::support * h(j))
-            return;
+    //! Pair terms of `L` neighbours at a time (the lane form of NeighborLoop.hpp): pairTerms
+    //! fills lane l without a branch, so that the lanes vectorise, and addTerms adds lane l to
+    //! the sums in list order, so the sums are those of a loop over one pair at a time.
+    template <int L>
+    struct Lanes {
+        double accel[Dim][L];          //!< pressure and artificial viscosity along r_hat
+        double du_pdv[L];              //!< m_j v_ij . grad W(h_i)
+        double du_viscous[L];          //!< artificial viscosity's heating
+        double du_conduction[L];       //!< conduction only
+        double accel_physical[Dim][L]; //!< physical viscosity only
+        double v_sig[L];               //!< pair signal velocity (0 where the pair does not count)
+        int step[L];                   //!< j's current step (0 where the pair does not count)
+    };
+
+    //! Lane l: the terms of the pair (i, j). A pair at r = 0 or outside both supports (the
+    //! list's padding) counts for nothing: u is clamped to 1, where dW/dr vanishes, so its
+    //! terms are zeros, and its signal velocity and step are masked.
+    template <int L>
+    KOKKOS_INLINE_FUNCTION void pairTerms(const Accumulator& a, const int j,
+                                          const PairGeometry<Dim>& pair, Lanes<L>& t,
+                                          const int l) const {
+        const double u_i = pair.r * a.inv_H_i;
+        // Bitwise operators: short-circuit ones would put branches in the lane loop.
+        const bool counts = (pair.r > 0.0) & ((u_i < 1.0) | (pair.r < Kernel::support * h(j)));
         double inv_H_j, P_term_j;
         pairFactors(j, inv_H_j, P_term_j);
-        const double F_i = Kernel::dWdrAt(pair.r, a.inv_H_i);
-        const double F_j = Kernel::dWdrAt(pair.r, inv_H_j);
+        const double u_j = pair.r * inv_H_j;
+        const double F_i = Kernel::dWdrInside(u_i < 1.0 ? u_i : 1.0, a.inv_H_i);
+        const double F_j = Kernel::dWdrInside(u_j < 1.0 ? u_j : 1.0, inv_H_j);
         const double m_j = m(j);
         const double rho_j = rho(j);
-        const double inv_r = 1.0 / pair.r;
+        const double inv_r = 1.0 / (counts ? pair.r : 1.0);
         double w = 0.0; // v_ij . r_hat
         for (int d = 0; d < Dim; ++d)
             w += (a.vi[d] - v(j, d)) * pair.dx[d];
@@ -126,28 +142,28 @@ struct SphForcePass {
 
         // Pressure force with grad-h terms (eq. 1.63), written as a scalar along r_hat.
         double radial = -m_j * (a.P_term_i * F_i + P_term_j * F_j);
-        a.du_pdv += m_j * w * F_i;
+        t.du_pdv[l] = m_j * w * F_i;
 
         // Artificial viscosity (eq. 2.11-2.13).
         const double c_j = c(j);
         const double v_sig = signalVelocity(a.c_i, c_j, w, params.beta);
-        a.v_sig = v_sig > a.v_sig ? v_sig : a.v_sig;
+        t.v_sig[l] = counts ? v_sig : 0.0;
         const double inv_rho_ij = 2.0 / (a.rho_i + rho_j);
         const double F_bar = 0.5 * (F_i + F_j);
         const double Pi = viscousPi(0.5 * (a.alpha_i + alpha(j)), 0.5 * (a.f_i + balsara(j)), v_sig,
                                     w, inv_rho_ij);
         radial -= m_j * Pi * F_bar;
-        a.du_diss += 0.5 * m_j * Pi * F_bar * w;
+        t.du_viscous[l] = 0.5 * m_j * Pi * F_bar * w;
 
         // Artificial conductivity (eq. 2.6-2.7).
         if constexpr (Conduction) {
             const double v_c = conductionSignalVelocity(a.P_i, P(j), inv_rho_ij);
-            a.du_diss += conductionRate(m_j, inv_rho_ij, 0.5 * (a.alpha_c_i + alpha_c(j)), v_c,
-                                        a.u_i, u(j), F_bar);
+            t.du_conduction[l] = conductionRate(m_j, inv_rho_ij, 0.5 * (a.alpha_c_i + alpha_c(j)),
+                                                v_c, a.u_i, u(j), F_bar);
         }
 
         for (int d = 0; d < Dim; ++d)
-            a.a[d] += radial * pair.dx[d] * inv_r;
+            t.accel[d][l] = radial * pair.dx[d] * inv_r;
 
         // Physical viscosity (eq. 4.24-4.25), with grad W(h_j) in j's term (the grad-h form's
         // symmetrisation), so the pair terms are exact negatives and momentum is conserved.
@@ -160,10 +176,28 @@ struct SphForcePass {
                 double sum = 0.0;
                 for (int e = 0; e < Dim; ++e)
                     sum += (w_i * a.S_term_i[d][e] + w_j * S_j[d][e]) * pair.dx[e];
-                a.a[d] += sum;
+                t.accel_physical[d][l] = sum;
             }
         }
-        const int step_j = step_end(j) - step_begin(j);
+        t.step[l] = counts ? step_end(j) - step_begin(j) : 0;
+    }
+
+    //! Adds lane l to the sums, in the order of a pair at a time. A lane that does not count
+    //! adds zeros, which leave every sum as it was (none of them is -0: each starts at +0).
+    template <int L>
+    KOKKOS_INLINE_FUNCTION static void addTerms(const Lanes<L>& t, const int l, Accumulator& a) {
+        a.du_pdv += t.du_pdv[l];
+        a.v_sig = t.v_sig[l] > a.v_sig ? t.v_sig[l] : a.v_sig;
+        a.du_diss += t.du_viscous[l];
+        if constexpr (Conduction)
+            a.du_diss += t.du_conduction[l];
+        for (int d = 0; d < Dim; ++d)
+            a.a[d] += t.accel[d][l];
+        if constexpr (Viscosity) {
+            for (int d = 0; d < Dim; ++d)
+                a.a[d] += t.accel_physical[d][l];
+        }
+        const int step_j = t.step[l];
         a.min_step = (step_j > 0 && (a.min_step <= 0 || step_j < a.min_step)) ? step_j : a.min_step;
     }
 

@@ -2,8 +2,10 @@
 #include "app/BuildInfo.hpp"
 
 #include "core/Types.hpp"
+#include "neighbors/NeighborLoop.hpp"
 
 #include <hdf5.h>
+#include <mpi.h>
 
 #include <string>
 
@@ -47,7 +49,11 @@ std::vector<std::pair<std::string, std::string>> buildInfo() {
 #else
     info.emplace_back("HDF5Parallel", "no");
 #endif
-    info.emplace_back("MPI", "not used yet (single rank)");
+    int mpi_version = 0, mpi_subversion = 0; // callable before MPI_Init
+    MPI_Get_version(&mpi_version, &mpi_subversion);
+    info.emplace_back("MPI", std::to_string(mpi_version) + "." + std::to_string(mpi_subversion));
+    // Neighbours per lane block of the pair loops (1: one pair at a time).
+    info.emplace_back("PairLanes", std::to_string(BILLOW_PAIR_LANES));
     return info;
 }
 

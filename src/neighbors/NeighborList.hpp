@@ -131,16 +131,17 @@ struct ListCursor {
 
 } // namespace Impl
 
-//! Calls visit(j) for each neighbour j of row i, in list order. A bit-form row is decoded
-//! into a batch of indices first, and the batch is visited in the same loop as an index row:
-//! interleaved, the decoder's state and its mispredicted branches (a word's last bit, a
-//! stencil row's end) would cost the pair loop its registers and the pair work in flight.
-//! Always inlined: called, the pass' accumulator would live in memory, behind the visitor's
-//! reference. The form is a run-time choice, one predictable branch per row: as a template
-//! parameter it would double every pass' instantiations for a knob that changes no result.
-template <int Dim, class Space, class Visit>
-KOKKOS_FORCEINLINE_FUNCTION void forEachListed(const NeighborList<Dim, Space>& list, const Index i,
-                                               const Visit& visit) {
+//! Calls visit_span(row, n) for consecutive runs row[0, n) of the neighbours of row i, in list
+//! order: an index row is one run, a bit-form row is decoded into a batch of indices at a time.
+//! Visiting a decoded batch in the same loop as an index row keeps the decoder's state and its
+//! mispredicted branches (a word's last bit, a stencil row's end) apart from the pair loop:
+//! interleaved, they would cost it its registers and the pair work in flight. Always inlined:
+//! called, the pass' accumulator would live in memory, behind the visitor's reference. The
+//! form is a run-time choice, one predictable branch per row: as a template parameter it
+//! would double every pass' instantiations for a knob that changes no result.
+template <int Dim, class Space, class VisitSpan>
+KOKKOS_FORCEINLINE_FUNCTION void forEachListedRun(const NeighborList<Dim, Space>& list,
+                                                  const Index i, const VisitSpan& visit_span) {
 #if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)
     constexpr int kBatch = 64; // a word at a time: a device thread's local memory is slow
 #else
@@ -158,11 +159,20 @@ KOKKOS_FORCEINLINE_FUNCTION void forEachListed(const NeighborList<Dim, Space>& l
         n = static_cast<int>(list.offsets(i + 1) - list.offsets(i));
     }
     while (n > 0) {
-        for (int k = 0; k < n; ++k)
-            visit(row[k]);
+        visit_span(row, n);
         row = batch;
         n = bits ? cursor.template fill<kBatch>(batch) : 0;
     }
+}
+
+//! Calls visit(j) for each neighbour j of row i, in list order.
+template <int Dim, class Space, class Visit>
+KOKKOS_FORCEINLINE_FUNCTION void forEachListed(const NeighborList<Dim, Space>& list, const Index i,
+                                               const Visit& visit) {
+    forEachListedRun(list, i, [&](const Index* row, const int n) {
+        for (int k = 0; k < n; ++k)
+            visit(row[k]);
+    });
 }
 
 //! Number of neighbours of row i.

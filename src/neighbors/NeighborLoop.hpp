@@ -2,7 +2,11 @@
 //!
 //! Particle i accumulates over its list in registers and writes only itself: deterministic and
 //! free of atomics. A pass supplies Accumulator, begin(i, acc), interact(i, j, pair, acc) and
-//! finish(i, acc); it never writes a loop of its own.
+//! finish(i, acc); it never writes a loop of its own. A pass in the lane form supplies, instead
+//! of interact, Lanes<L> (the terms of L pairs), pairTerms (one lane, without a branch) and
+//! addTerms (one lane into the sums): the traversal computes the terms of L neighbours in a
+//! loop the compiler vectorises, then adds them in list order, so the sums are the same bits
+//! as one pair at a time, whatever L.
 #pragma once
 
 #include "Math.hpp"
@@ -10,6 +14,20 @@
 #include "neighbors/NeighborList.hpp"
 
 #include <string>
+#include <type_traits>
+
+// How many neighbours the lane form takes at a time on the host. The lanes pay where the
+// target has vector gathers (AVX2, AVX-512, SVE: j's fields are scattered over memory), 1.2-1.9
+// x per pass (docs/performance.md); without them (SSE2, the x86-64 baseline) 32 lanes cost
+// 15-25%, so there one pair at a time. Free of __CUDA_ARCH__: both of nvcc's passes must see
+// the same traversal; a device thread, one lane already, takes one pair at a time inside it.
+#if !defined(BILLOW_PAIR_LANES)
+#if defined(__AVX2__) || defined(__AVX512F__) || defined(__ARM_FEATURE_SVE)
+#define BILLOW_PAIR_LANES 32
+#else
+#define BILLOW_PAIR_LANES 1
+#endif
+#endif
 
 namespace billow {
 
@@ -27,7 +45,28 @@ struct SelectedRows {
     KOKKOS_INLINE_FUNCTION Index operator()(const Index k) const { return rows(k); }
 };
 
-template <int Dim, class Pass, class Space, class Rows>
+//! The geometry of the pair (i, j), i at xi.
+template <int Dim, class XView>
+KOKKOS_FORCEINLINE_FUNCTION kernels::PairGeometry<Dim> pairGeometry(const double (&xi)[Dim],
+                                                                    const XView& x, const Index j) {
+    kernels::PairGeometry<Dim> pair;
+    pair.r2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+        pair.dx[d] = xi[d] - x(j, d);
+        pair.r2 += pair.dx[d] * pair.dx[d];
+    }
+    pair.r = math::sqrt(pair.r2);
+    return pair;
+}
+
+//! Whether a pass has the lane form: Lanes<L>, pairTerms and addTerms instead of interact.
+template <class Pass, class = void>
+struct HasLanes : std::false_type {};
+template <class Pass>
+struct HasLanes<Pass, std::void_t<typename Pass::template Lanes<1>>> : std::true_type {};
+
+//! The traversal; a pass with the lane form takes `HostLanes` neighbours at a time on the host.
+template <int HostLanes, int Dim, class Pass, class Space, class Rows>
 void neighborTraversal(const std::string& label, const NeighborList<Dim, Space>& list,
                        const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
                        const Pass& pass, const Rows& row_of, const Index n_rows) {
@@ -39,16 +78,32 @@ void neighborTraversal(const std::string& label, const NeighborList<Dim, Space>&
             double xi[Dim];
             for (int d = 0; d < Dim; ++d)
                 xi[d] = x(i, d);
-            forEachListed(list, i, [&](const Index j) {
-                kernels::PairGeometry<Dim> pair;
-                pair.r2 = 0.0;
-                for (int d = 0; d < Dim; ++d) {
-                    pair.dx[d] = xi[d] - x(j, d);
-                    pair.r2 += pair.dx[d] * pair.dx[d];
-                }
-                pair.r = math::sqrt(pair.r2);
-                pass.interact(i, j, pair, acc);
-            });
+            if constexpr (HasLanes<Pass>::value) {
+#if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)
+                constexpr int kLanes = 1;
+#else
+                constexpr int kLanes = HostLanes;
+#endif
+                // The terms of kLanes neighbours first, in a loop without branches that the
+                // compiler vectorises, then their sums in list order: the same sums, to the
+                // bit, as one pair at a time.
+                forEachListedRun(list, i, [&](const Index* row, const int n) {
+                    for (int first = 0; first < n; first += kLanes) {
+                        const int lanes = n - first < kLanes ? n - first : kLanes;
+                        typename Pass::template Lanes<kLanes> terms;
+                        for (int l = 0; l < lanes; ++l) {
+                            const Index j = row[first + l];
+                            pass.pairTerms(acc, j, pairGeometry<Dim>(xi, x, j), terms, l);
+                        }
+                        for (int l = 0; l < lanes; ++l)
+                            Pass::addTerms(terms, l, acc);
+                    }
+                });
+            } else {
+                forEachListed(list, i, [&](const Index j) {
+                    pass.interact(i, j, pairGeometry<Dim>(xi, x, j), acc);
+                });
+            }
             pass.finish(i, acc);
         });
 }
@@ -59,7 +114,8 @@ template <int Dim, class Pass, class Space = ExecSpace>
 void neighborParallelFor(const std::string& label, const NeighborList<Dim, Space>& list,
                          const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
                          const Pass& pass) {
-    Impl::neighborTraversal<Dim>(label, list, x, pass, Impl::AllRows{}, list.n_query);
+    Impl::neighborTraversal<BILLOW_PAIR_LANES, Dim>(label, list, x, pass, Impl::AllRows{},
+                                                    list.n_query);
 }
 
 //! Runs `pass` over the rows listed in `rows` only (e.g. the active particles).
@@ -68,8 +124,8 @@ void neighborParallelFor(const std::string& label, const NeighborList<Dim, Space
                          const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
                          const Pass& pass,
                          const Kokkos::View<const Index*, typename Space::memory_space>& rows) {
-    Impl::neighborTraversal<Dim>(label, list, x, pass, Impl::SelectedRows<Space>{rows},
-                                 static_cast<Index>(rows.extent(0)));
+    Impl::neighborTraversal<BILLOW_PAIR_LANES, Dim>(
+        label, list, x, pass, Impl::SelectedRows<Space>{rows}, static_cast<Index>(rows.extent(0)));
 }
 
 } // namespace billow

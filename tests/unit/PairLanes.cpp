@@ -1,0 +1,348 @@
+//! \brief The pair loops' lane form (src/neighbors/NeighborLoop.hpp): the same sums, to the bit,
+//! as one pair at a time in list order, whatever the lane count and the list's form; and the
+//! SPH passes' lanes that must not count (beyond the supports, or at r = 0) add nothing, which is
+//! what lets their lane form compute every listed pair without a branch.
+#include "mfm/Gradients.hpp"
+#include "neighbors/NeighborLoop.hpp"
+#include "smoothing/KernelList.hpp"
+#include "sph/Density.hpp"
+#include "sph/Force.hpp"
+#include "support/RandomParticles.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace {
+
+using namespace billow;
+
+//! A pass in the lane form whose sums depend on the order of the pairs: a plain sum of
+//! rounded terms, and a chain that halves what it had before each term.
+struct OrderProbe {
+    static constexpr int Dim = 3;
+    ScalarView<> value;             //!< per particle
+    ScalarView<> sum, chain;        //!< outputs
+    Kokkos::View<int*, MemSpace> n; //!< output: pairs visited
+
+    struct Accumulator {
+        double sum, chain;
+        int n;
+    };
+    template <int L>
+    struct Lanes {
+        double term[L], link[L];
+    };
+
+    KOKKOS_INLINE_FUNCTION void begin(const int i, Accumulator& a) const {
+        a.sum = 0.0;
+        a.chain = value(i);
+        a.n = 0;
+    }
+    template <int L>
+    KOKKOS_INLINE_FUNCTION void pairTerms(const Accumulator&, const int j,
+                                          const kernels::PairGeometry<Dim>& pair, Lanes<L>& t,
+                                          const int l) const {
+        t.term[l] = value(j) / (1.0 + pair.r2);
+        t.link[l] = pair.r * value(j);
+    }
+    template <int L>
+    KOKKOS_INLINE_FUNCTION static void addTerms(const Lanes<L>& t, const int l, Accumulator& a) {
+        a.sum += t.term[l];
+        a.chain = 0.5 * a.chain + t.link[l];
+        ++a.n;
+    }
+    KOKKOS_INLINE_FUNCTION void finish(const int i, const Accumulator& a) const {
+        sum(i) = a.sum;
+        chain(i) = a.chain;
+        n(i) = a.n;
+    }
+};
+
+struct ProbeResult {
+    std::vector<double> sum, chain;
+    std::vector<int> n;
+};
+
+//! Runs the probe over `list` with `Lanes` neighbours at a time.
+template <int Lanes>
+ProbeResult runProbe(const NeighborList<3>& list, const VectorView<3>& x,
+                     const ScalarView<>& value) {
+    OrderProbe probe{value, ScalarView<>("sum", list.n_query), ScalarView<>("chain", list.n_query),
+                     Kokkos::View<int*, MemSpace>("n", list.n_query)};
+    Impl::neighborTraversal<Lanes, 3>("test::probe", list, x, probe, Impl::AllRows{}, list.n_query);
+    const auto sum = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), probe.sum);
+    const auto chain = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), probe.chain);
+    const auto n = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), probe.n);
+    return {{sum.data(), sum.data() + list.n_query},
+            {chain.data(), chain.data() + list.n_query},
+            {n.data(), n.data() + list.n_query}};
+}
+
+//! The probe's sums one pair at a time on the host, over the decoded rows in list order.
+ProbeResult probeReference(const NeighborList<3>& list, const VectorView<3>& x_view,
+                           const ScalarView<>& value_view) {
+    const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), x_view);
+    const auto value = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), value_view);
+    const ListedRows rows = listedRows(list);
+    ProbeResult ref;
+    for (Index i = 0; i < list.n_query; ++i) {
+        double sum = 0.0, chain = value(i);
+        int n = 0;
+        for (std::size_t k = rows.offsets[i]; k < rows.offsets[i + 1]; ++k) {
+            const Index j = rows.neighbors[k];
+            double r2 = 0.0;
+            for (int d = 0; d < 3; ++d)
+                r2 += (x(i, d) - x(j, d)) * (x(i, d) - x(j, d));
+            sum += value(j) / (1.0 + r2);
+            chain = 0.5 * chain + std::sqrt(r2) * value(j);
+            ++n;
+        }
+        ref.sum.push_back(sum);
+        ref.chain.push_back(chain);
+        ref.n.push_back(n);
+    }
+    return ref;
+}
+
+void expectSameBits(const ProbeResult& got, const ProbeResult& ref, const char* what) {
+    ASSERT_EQ(got.n, ref.n) << what;
+    for (std::size_t i = 0; i < ref.sum.size(); ++i) {
+        ASSERT_EQ(got.sum[i], ref.sum[i]) << what << ", row " << i;
+        ASSERT_EQ(got.chain[i], ref.chain[i]) << what << ", row " << i;
+    }
+}
+
+TEST(PairLanes, LanesSumInListOrderWhateverTheirNumberAndTheListForm) {
+    if (!std::is_same_v<MemSpace, Kokkos::HostSpace>)
+        GTEST_SKIP() << "the reference repeats the host's arithmetic (a device may fuse it)";
+    // Rows of ~60 to over 512 neighbours (more than one decoded batch of a bit row), so that
+    // rows end inside a block of lanes, on a block's end, and across batches.
+    const Index n = 2500;
+    const double L = 5.0;
+    auto p = test::makeParticles<3>(n, L, 0.3, 1.1, test::Layout::Random, 17);
+    ScalarView<> radius("radius", n), value("value", n);
+    const auto h = p.h;
+    const auto x = p.x;
+    Kokkos::parallel_for(
+        "test::fill", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const Index i) {
+            radius(i) = 2.0 * h(i);
+            value(i) = 1.0 + x(i, 0) / 3.0 - x(i, 1) * x(i, 2) / 7.0;
+        });
+    kernels::Vec<3> lo, hi;
+    for (int d = 0; d < 3; ++d) {
+        lo[d] = 0.0;
+        hi[d] = L;
+    }
+    const auto grid = CellGrid<3>::make(lo, hi, 2.2, 1 << 20);
+    std::size_t longest = 0;
+    for (const auto storage : {NeighborStorage::Indices, NeighborStorage::Bits}) {
+        const auto list = buildNeighborList<3, ExecSpace>(
+            p.x, radius, n, n, grid, NeighborCriterion::Symmetric, {}, storage);
+        const ProbeResult ref = probeReference(list, p.x, value);
+        for (const int count : ref.n)
+            longest = std::max(longest, static_cast<std::size_t>(count));
+        expectSameBits(runProbe<1>(list, p.x, value), ref, "1 lane");
+        expectSameBits(runProbe<5>(list, p.x, value), ref, "5 lanes");
+        expectSameBits(runProbe<32>(list, p.x, value), ref, "32 lanes");
+        expectSameBits(runProbe<BILLOW_PAIR_LANES>(list, p.x, value), ref, "the build's lanes");
+    }
+    EXPECT_GT(longest, 512u);
+}
+
+// The SPH passes on three host particles: i = 0, and j = 1 or 2 placed as each case needs.
+using Kernel = kernels::SmoothingKernel<kernels::WendlandC6Def, 3>;
+using HostScalars = Kokkos::View<double*, Kokkos::HostSpace>;
+using HostVectors = Kokkos::View<double* [3], Kokkos::HostSpace>;
+using HostInts = Kokkos::View<int*, Kokkos::HostSpace>;
+
+HostScalars filled(const std::string& name, const double a, const double b, const double c) {
+    HostScalars s(name, 3);
+    s(0) = a;
+    s(1) = b;
+    s(2) = c;
+    return s;
+}
+
+HostVectors velocities() {
+    HostVectors v("v", 3);
+    for (int k = 0; k < 3; ++k)
+        for (int d = 0; d < 3; ++d)
+            v(k, d) = 0.3 * (k + 1) - 0.2 * d * k;
+    return v;
+}
+
+kernels::PairGeometry<3> geometry(const double r) {
+    kernels::PairGeometry<3> pair;
+    pair.dx[0] = 0.6 * r;
+    pair.dx[1] = -0.8 * r;
+    pair.dx[2] = 0.0;
+    pair.r2 = pair.dx[0] * pair.dx[0] + pair.dx[1] * pair.dx[1];
+    pair.r = std::sqrt(pair.r2);
+    return pair;
+}
+
+//! Whether x and y are the same bits (-0 and +0 differ).
+bool same(const double x, const double y) {
+    return std::memcmp(&x, &y, sizeof(double)) == 0;
+}
+
+template <class Pass>
+typename Pass::Accumulator afterLane(const Pass& pass, const typename Pass::Accumulator& a,
+                                     const int j, const double r) {
+    typename Pass::template Lanes<1> t;
+    pass.pairTerms(a, j, geometry(r), t, 0);
+    auto out = a;
+    Pass::addTerms(t, 0, out);
+    return out;
+}
+
+kernels::SphDensityPass<Kernel, true, Kokkos::HostSpace> densityPass() {
+    kernels::SphDensityPass<Kernel, true, Kokkos::HostSpace> pass;
+    pass.m = filled("m", 1.0, 1.3, 0.7);
+    pass.v = velocities();
+    pass.u = filled("u", 2.0, 3.0, 1.5);
+    pass.div_previous = filled("div_previous", -0.1, 0.2, -0.3);
+    pass.h = filled("h", 0.5, 0.5, 0.5);
+    pass.c = filled("c", 1.0, 1.2, 0.9);
+    return pass;
+}
+
+TEST(PairLanes, DensityLanesBeyondTheSupportAddNothing) {
+    const auto pass = densityPass();
+    decltype(pass)::Accumulator a;
+    pass.begin(0, a);
+    // Beyond i's support (2 h_i = 1), and at it.
+    for (const double r : {1.25, 1.0}) {
+        const auto b = afterLane(pass, a, 2, r);
+        EXPECT_TRUE(same(b.n, a.n) && same(b.dn_dh, a.dn_dh) && same(b.rho, a.rho) &&
+                    same(b.drho_dh, a.drho_dh) && same(b.R, a.R) && same(b.div, a.div) &&
+                    same(b.v_sig, a.v_sig))
+            << "r = " << r;
+        for (int d = 0; d < 3; ++d)
+            EXPECT_TRUE(same(b.curl[d], a.curl[d]) && same(b.grad_u[d], a.grad_u[d])) << r;
+    }
+    // Just inside.
+    const auto inside = afterLane(pass, a, 2, 0.9);
+    EXPECT_GT(inside.n, a.n);
+    EXPECT_NE(inside.div, a.div);
+    // At r = 0 (a particle on top of i) only the kernel's own terms count: no gradient there.
+    const auto on_top = afterLane(pass, a, 1, 0.0);
+    const double W0 = Kernel::valuesAt(0.0, a.inv_H).W;
+    EXPECT_EQ(on_top.n, a.n + W0);
+    EXPECT_EQ(on_top.rho, a.rho + 1.3 * W0);
+    EXPECT_TRUE(same(on_top.div, a.div));
+    for (int d = 0; d < 3; ++d)
+        EXPECT_TRUE(same(on_top.curl[d], a.curl[d]) && same(on_top.grad_u[d], a.grad_u[d]));
+    EXPECT_TRUE(same(on_top.v_sig, a.v_sig));
+}
+
+TEST(PairLanes, ForceLanesOutsideBothSupportsOrAtZeroDistanceAddNothing) {
+    kernels::SphForcePass<Kernel, true, Kokkos::HostSpace> pass;
+    pass.m = filled("m", 1.0, 1.3, 0.7);
+    pass.h = filled("h", 0.5, 0.3, 0.7);
+    pass.rho = filled("rho", 1.0, 1.1, 0.9);
+    pass.P = filled("P", 2.5, 2.0, 3.0);
+    pass.omega = filled("omega", 1.0, 0.98, 1.02);
+    pass.c = filled("c", 1.0, 1.2, 0.9);
+    pass.alpha = filled("alpha", 0.5, 0.1, 1.0);
+    pass.balsara = filled("balsara", 0.9, 0.2, 1.0);
+    pass.v = velocities();
+    pass.u = filled("u", 2.0, 3.0, 1.5);
+    pass.alpha_c = filled("alpha_c", 0.1, 0.3, 0.0);
+    pass.step_begin = HostInts("step_begin", 3);
+    pass.step_end = HostInts("step_end", 3);
+    for (int k = 0; k < 3; ++k)
+        pass.step_end(k) = 8 >> k; // steps of 8, 4 and 2 ticks
+    decltype(pass)::Accumulator a;
+    pass.begin(0, a);
+    const auto unchanged = [&](const decltype(a)& b) {
+        bool all = same(b.du_pdv, a.du_pdv) && same(b.du_diss, a.du_diss) &&
+                   same(b.v_sig, a.v_sig) && b.min_step == a.min_step;
+        for (int d = 0; d < 3; ++d)
+            all = all && same(b.a[d], a.a[d]);
+        return all;
+    };
+    // 2 h_0 = 1, 2 h_2 = 1.4: outside both beyond 1.4, inside j's support only below it.
+    EXPECT_TRUE(unchanged(afterLane(pass, a, 2, 1.5)));
+    EXPECT_TRUE(unchanged(afterLane(pass, a, 2, 1.4)));
+    const auto in_j_only = afterLane(pass, a, 2, 1.2);
+    EXPECT_NE(in_j_only.a[0], a.a[0]);
+    EXPECT_EQ(in_j_only.min_step, 2);
+    // At r = 0 a pair has no direction: nothing counts, not even its signal velocity or step.
+    EXPECT_TRUE(unchanged(afterLane(pass, a, 1, 0.0)));
+}
+
+TEST(PairLanes, MfmVolumeAndGradientLanesBeyondTheSupportAddNothing) {
+    const auto h = filled("h", 0.5, 0.5, 0.5); // 2 h_i = 1
+    kernels::MfmVolumePass<Kernel, Kokkos::HostSpace> volume;
+    volume.h = h;
+    decltype(volume)::Accumulator a;
+    volume.begin(0, a);
+    for (const double r : {1.25, 1.0}) {
+        const auto b = afterLane(volume, a, 2, r);
+        bool unchanged = same(b.n, a.n) && same(b.dn_dh, a.dn_dh);
+        for (int row = 0; row < 3; ++row)
+            for (int col = 0; col < 3; ++col)
+                unchanged = unchanged && same(b.E[row][col], a.E[row][col]);
+        EXPECT_TRUE(unchanged) << "volume, r = " << r;
+    }
+    EXPECT_GT(afterLane(volume, a, 2, 0.9).n, a.n);
+
+    kernels::MfmGradientPass<Kernel, Kokkos::HostSpace> gradient;
+    gradient.h = h;
+    gradient.rho = filled("rho", 1.0, 1.1, 0.9);
+    gradient.P = filled("P", 2.5, 2.0, 3.0);
+    gradient.v = velocities();
+    decltype(gradient)::Accumulator g;
+    gradient.begin(0, g);
+    for (const double r : {1.25, 1.0}) {
+        const auto b = afterLane(gradient, g, 2, r);
+        bool unchanged = true;
+        for (int e = 0; e < 3; ++e) {
+            unchanged = unchanged && same(b.s_rho[e], g.s_rho[e]) && same(b.s_P[e], g.s_P[e]);
+            for (int d = 0; d < 3; ++d)
+                unchanged = unchanged && same(b.s_v[d][e], g.s_v[d][e]);
+        }
+        EXPECT_TRUE(unchanged) << "gradient, r = " << r;
+    }
+    EXPECT_NE(afterLane(gradient, g, 2, 0.9).s_rho[0], g.s_rho[0]);
+}
+
+// The lane forms clamp u = r / H to 1 instead of branching: every shape and its derivative
+// must vanish there, and the branch-free forms equal valuesAt inside.
+template <class K>
+void expectZeroAtTheSupportAndValuesInside() {
+    const double inv_H = 1.0 / 1.7;
+    const auto edge = K::valuesInside(1.0, inv_H);
+    EXPECT_EQ(edge.W, 0.0) << K::Definition::name << " " << K::dim << "D";
+    EXPECT_EQ(edge.dWdr, 0.0) << K::Definition::name << " " << K::dim << "D";
+    EXPECT_EQ(edge.dWdh, 0.0) << K::Definition::name << " " << K::dim << "D";
+    EXPECT_EQ(K::dWdrInside(1.0, inv_H), 0.0) << K::Definition::name << " " << K::dim << "D";
+    for (const double r : {0.0, 0.1, 0.37, 0.5, 0.85, 1.6999}) {
+        const auto at = K::valuesAt(r, inv_H);
+        const auto inside = K::valuesInside(r * inv_H, inv_H);
+        EXPECT_TRUE(same(at.W, inside.W) && same(at.dWdr, inside.dWdr) &&
+                    same(at.dWdh, inside.dWdh))
+            << K::Definition::name << " " << K::dim << "D, r = " << r;
+        EXPECT_TRUE(same(K::dWdrAt(r, inv_H), K::dWdrInside(r * inv_H, inv_H)));
+    }
+}
+
+template <class... Defs>
+void forEveryKernel(kernels::KernelDefList<Defs...>) {
+    (expectZeroAtTheSupportAndValuesInside<kernels::SmoothingKernel<Defs, 1>>(), ...);
+    (expectZeroAtTheSupportAndValuesInside<kernels::SmoothingKernel<Defs, 2>>(), ...);
+    (expectZeroAtTheSupportAndValuesInside<kernels::SmoothingKernel<Defs, 3>>(), ...);
+}
+
+TEST(PairLanes, EveryKernelVanishesAtTheSupportWhereTheLanesClampU) {
+    forEveryKernel(kernels::AllKernelDefs{});
+}
+
+} // namespace
