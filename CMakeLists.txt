@@ -46,7 +46,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT Kokkos_ENABLE_CUDA)
   # width (SSE2, AVX2, AVX-512), with or without BILLOW_NATIVE, and in the pair loops' lane form
   # as one pair at a time (src/neighbors/NeighborLoop.hpp).
   target_compile_options(billow_warnings INTERFACE -ffp-contract=off)
-  if(BILLOW_NATIVE)
+  if(BILLOW_NATIVE AND NOT Kokkos_ENABLE_HIP)
     target_compile_options(billow_warnings INTERFACE -march=native)
   endif()
 endif()

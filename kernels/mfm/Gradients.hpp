@@ -92,22 +92,22 @@ struct MfmVolumePass {
         double E[Dim][Dim][L]; //!< (x_j - x_i)(x_j - x_i)^T W
     };
 
-    //! Lane l: particle j. W and dW/dh vanish beyond the support: there u is clamped to 1,
-    //! where they are zero, and the lane adds nothing.
+    //! Lane l: particle j; +0 beyond the support (u clamped to 1, the terms chosen).
     template <int L>
     KOKKOS_INLINE_FUNCTION void pairTerms(const Accumulator& a, const int,
                                           const PairGeometry<Dim>& pair, Lanes<L>& t,
                                           const int l) const {
         const double u = pair.r * a.inv_H;
-        const auto k = Kernel::valuesInside(u < 1.0 ? u : 1.0, a.inv_H);
-        t.W[l] = k.W;
-        t.dWdh[l] = k.dWdh;
+        const bool inside = u < 1.0;
+        const auto k = Kernel::valuesInside(inside ? u : 1.0, a.inv_H);
+        t.W[l] = inside ? k.W : 0.0;
+        t.dWdh[l] = inside ? k.dWdh : 0.0;
         for (int r = 0; r < Dim; ++r)
             for (int c = 0; c < Dim; ++c)
-                t.E[r][c][l] = pair.dx[r] * pair.dx[c] * k.W;
+                t.E[r][c][l] = inside ? pair.dx[r] * pair.dx[c] * k.W : 0.0;
     }
 
-    //! Adds lane l to the sums, in list order (a zero leaves them unchanged: none is -0).
+    //! Adds lane l to the sums, in list order (+0 leaves them unchanged).
     template <int L>
     KOKKOS_INLINE_FUNCTION static void addTerms(const Lanes<L>& t, const int l, Accumulator& a) {
         a.n += t.W[l];
@@ -179,27 +179,29 @@ struct MfmGradientPass {
         double s_rho[Dim][L], s_P[Dim][L], s_v[Dim][Dim][L]; //!< (f_j - f_i)(x_j - x_i) W
     };
 
-    //! Lane l: particle j. Beyond the support W is zero, and so is every term of the lane.
+    //! Lane l: particle j; +0 where W is zero (beyond the support: u clamped to 1, the terms
+    //! chosen, so that a non-finite field of a padding j cannot reach the sums).
     template <int L>
     KOKKOS_INLINE_FUNCTION void pairTerms(const Accumulator& a, const int j,
                                           const PairGeometry<Dim>& pair, Lanes<L>& t,
                                           const int l) const {
         const double u = pair.r * a.inv_H_i;
         const double W = Kernel::valuesInside(u < 1.0 ? u : 1.0, a.inv_H_i).W;
+        const bool counts = W != 0.0;
         const double d_rho = (rho(j) - a.rho_i) * W, d_P = (P(j) - a.P_i) * W;
         double d_v[Dim];
         for (int d = 0; d < Dim; ++d)
             d_v[d] = (v(j, d) - a.v_i[d]) * W;
         for (int e = 0; e < Dim; ++e) {
             const double x_ji = -pair.dx[e]; // x_j - x_i
-            t.s_rho[e][l] = d_rho * x_ji;
-            t.s_P[e][l] = d_P * x_ji;
+            t.s_rho[e][l] = counts ? d_rho * x_ji : 0.0;
+            t.s_P[e][l] = counts ? d_P * x_ji : 0.0;
             for (int d = 0; d < Dim; ++d)
-                t.s_v[d][e][l] = d_v[d] * x_ji;
+                t.s_v[d][e][l] = counts ? d_v[d] * x_ji : 0.0;
         }
     }
 
-    //! Adds lane l to the sums, in list order (a zero leaves them unchanged: none is -0).
+    //! Adds lane l to the sums, in list order (+0 leaves them unchanged).
     template <int L>
     KOKKOS_INLINE_FUNCTION static void addTerms(const Lanes<L>& t, const int l, Accumulator& a) {
         for (int e = 0; e < Dim; ++e) {

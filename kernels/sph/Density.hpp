@@ -89,24 +89,29 @@ struct SphDensityPass {
         double v_sig[L];        //!< the switch's pair signal speed (0 where it does not count)
     };
 
-    //! Lane l: the terms of j. Every term carries W, dW/dr or dW/dh, which vanish beyond i's
-    //! support: there u is clamped to 1, where they are zero, and the lane adds nothing.
+    //! Lane l: the terms of j. Beyond i's support (the list's padding) every term is +0: u is
+    //! clamped to 1, where the kernel vanishes, and the terms are chosen, so that a non-finite
+    //! field of a padding j cannot reach the sums. At r = 0 (a particle on top of i) only the
+    //! kernel's own terms count: there is no gradient.
     template <int L>
     KOKKOS_INLINE_FUNCTION void pairTerms(const Accumulator& a, const int j,
                                           const PairGeometry<Dim>& pair, Lanes<L>& t,
                                           const int l) const {
         const double u_ij = pair.r * a.inv_H;
-        const auto k = Kernel::valuesInside(u_ij < 1.0 ? u_ij : 1.0, a.inv_H);
+        const bool inside = u_ij < 1.0;
+        const auto k = Kernel::valuesInside(inside ? u_ij : 1.0, a.inv_H);
         const double m_j = m(j);
-        t.W[l] = k.W;
-        t.dWdh[l] = k.dWdh;
-        t.mW[l] = m_j * k.W;
-        t.mdWdh[l] = m_j * k.dWdh;
-        t.RW[l] = (div_previous(j) < 0.0 ? -m_j : m_j) * k.W;
-        // grad_i W_ij = dW/dr r_ij / r with r_ij = x_i - x_j; one division per pair. At r = 0
-        // (i itself) dW/dr is zero, and the divisor 1 keeps the lane finite.
-        const bool apart = pair.r > 0.0;
-        const double inv_r = 1.0 / (apart ? pair.r : 1.0);
+        t.W[l] = inside ? k.W : 0.0;
+        t.dWdh[l] = inside ? k.dWdh : 0.0;
+        t.mW[l] = inside ? m_j * k.W : 0.0;
+        t.mdWdh[l] = inside ? m_j * k.dWdh : 0.0;
+        // Loaded and compared whatever `inside` is: under a condition it would be a branch.
+        const double signed_m_j = div_previous(j) < 0.0 ? -m_j : m_j;
+        t.RW[l] = inside ? signed_m_j * k.W : 0.0;
+        // grad_i W_ij = dW/dr r_ij / r with r_ij = x_i - x_j; one division per pair (the
+        // divisor 1 keeps a lane at r = 0 finite). & and ?: : no branch in the lanes.
+        const bool gradient = inside & (pair.r > 0.0);
+        const double inv_r = 1.0 / (gradient ? pair.r : 1.0);
         const double F = k.dWdr * inv_r;
         double dv[Dim];
         double dv_dot = 0.0;
@@ -114,31 +119,31 @@ struct SphDensityPass {
             dv[d] = v(j, d) - a.vi[d];
             dv_dot += dv[d] * pair.dx[d];
         }
-        t.div[l] = m_j * F * dv_dot;
-        // Cullen & Dehnen's signal speed, over j inside i's support; w_ij = -dv.dx / r.
+        t.div[l] = gradient ? m_j * F * dv_dot : 0.0;
+        // Cullen & Dehnen's signal speed, over j inside i's support (where W > 0: every shape
+        // is at least (1 - u)^8 >= 2^-424 there); w_ij = -dv.dx / r.
         const double w = -dv_dot * inv_r;
         const double vs = 0.5 * (a.c_i + c(j)) - (w < 0.0 ? w : 0.0);
-        t.v_sig[l] = apart && k.W > 0.0 ? vs : 0.0;
-        t.curl[0][l] = 0.0;
-        t.curl[1][l] = 0.0;
+        t.v_sig[l] = gradient ? vs : 0.0;
+        double curl[3] = {0.0, 0.0, 0.0};
         if constexpr (Dim == 2) {
-            t.curl[2][l] = m_j * F * (dv[0] * pair.dx[1] - dv[1] * pair.dx[0]);
+            curl[2] = m_j * F * (dv[0] * pair.dx[1] - dv[1] * pair.dx[0]);
         } else if constexpr (Dim == 3) {
-            t.curl[0][l] = m_j * F * (dv[1] * pair.dx[2] - dv[2] * pair.dx[1]);
-            t.curl[1][l] = m_j * F * (dv[2] * pair.dx[0] - dv[0] * pair.dx[2]);
-            t.curl[2][l] = m_j * F * (dv[0] * pair.dx[1] - dv[1] * pair.dx[0]);
-        } else {
-            t.curl[2][l] = 0.0;
+            curl[0] = m_j * F * (dv[1] * pair.dx[2] - dv[2] * pair.dx[1]);
+            curl[1] = m_j * F * (dv[2] * pair.dx[0] - dv[0] * pair.dx[2]);
+            curl[2] = m_j * F * (dv[0] * pair.dx[1] - dv[1] * pair.dx[0]);
         }
+        for (int axis = 0; axis < 3; ++axis)
+            t.curl[axis][l] = gradient ? curl[axis] : 0.0;
         if constexpr (Conduction) {
             const double du = m_j * (u(j) - a.u_i) * F;
             for (int d = 0; d < Dim; ++d)
-                t.grad_u[d][l] = du * pair.dx[d];
+                t.grad_u[d][l] = gradient ? du * pair.dx[d] : 0.0;
         }
     }
 
-    //! Adds lane l to the sums. A lane beyond the support adds zeros, which leave every sum
-    //! as it was (none of them is -0: each starts at +0 or a non-zero self term).
+    //! Adds lane l to the sums. A lane that does not count adds +0, which leaves every sum as
+    //! it was.
     template <int L>
     KOKKOS_INLINE_FUNCTION static void addTerms(const Lanes<L>& t, const int l, Accumulator& a) {
         a.n += t.W[l];

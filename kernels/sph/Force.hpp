@@ -118,8 +118,8 @@ struct SphForcePass {
     };
 
     //! Lane l: the terms of the pair (i, j). A pair at r = 0 or outside both supports (the
-    //! list's padding) counts for nothing: u is clamped to 1, where dW/dr vanishes, so its
-    //! terms are zeros, and its signal velocity and step are masked.
+    //! list's padding) counts for nothing: every term is chosen to be +0, so that neither a
+    //! rounding at a support's edge nor a non-finite field of a padding j reaches the sums.
     template <int L>
     KOKKOS_INLINE_FUNCTION void pairTerms(const Accumulator& a, const int j,
                                           const PairGeometry<Dim>& pair, Lanes<L>& t,
@@ -142,7 +142,7 @@ struct SphForcePass {
 
         // Pressure force with grad-h terms (eq. 1.63), written as a scalar along r_hat.
         double radial = -m_j * (a.P_term_i * F_i + P_term_j * F_j);
-        t.du_pdv[l] = m_j * w * F_i;
+        t.du_pdv[l] = counts ? m_j * w * F_i : 0.0;
 
         // Artificial viscosity (eq. 2.11-2.13).
         const double c_j = c(j);
@@ -153,17 +153,18 @@ struct SphForcePass {
         const double Pi = viscousPi(0.5 * (a.alpha_i + alpha(j)), 0.5 * (a.f_i + balsara(j)), v_sig,
                                     w, inv_rho_ij);
         radial -= m_j * Pi * F_bar;
-        t.du_viscous[l] = 0.5 * m_j * Pi * F_bar * w;
+        t.du_viscous[l] = counts ? 0.5 * m_j * Pi * F_bar * w : 0.0;
 
         // Artificial conductivity (eq. 2.6-2.7).
         if constexpr (Conduction) {
             const double v_c = conductionSignalVelocity(a.P_i, P(j), inv_rho_ij);
-            t.du_conduction[l] = conductionRate(m_j, inv_rho_ij, 0.5 * (a.alpha_c_i + alpha_c(j)),
-                                                v_c, a.u_i, u(j), F_bar);
+            const double rate = conductionRate(m_j, inv_rho_ij, 0.5 * (a.alpha_c_i + alpha_c(j)),
+                                               v_c, a.u_i, u(j), F_bar);
+            t.du_conduction[l] = counts ? rate : 0.0;
         }
 
         for (int d = 0; d < Dim; ++d)
-            t.accel[d][l] = radial * pair.dx[d] * inv_r;
+            t.accel[d][l] = counts ? radial * pair.dx[d] * inv_r : 0.0;
 
         // Physical viscosity (eq. 4.24-4.25), with grad W(h_j) in j's term (the grad-h form's
         // symmetrisation), so the pair terms are exact negatives and momentum is conserved.
@@ -176,14 +177,14 @@ struct SphForcePass {
                 double sum = 0.0;
                 for (int e = 0; e < Dim; ++e)
                     sum += (w_i * a.S_term_i[d][e] + w_j * S_j[d][e]) * pair.dx[e];
-                t.accel_physical[d][l] = sum;
+                t.accel_physical[d][l] = counts ? sum : 0.0;
             }
         }
         t.step[l] = counts ? step_end(j) - step_begin(j) : 0;
     }
 
     //! Adds lane l to the sums, in the order of a pair at a time. A lane that does not count
-    //! adds zeros, which leave every sum as it was (none of them is -0: each starts at +0).
+    //! adds +0, which leaves every sum as it was.
     template <int L>
     KOKKOS_INLINE_FUNCTION static void addTerms(const Lanes<L>& t, const int l, Accumulator& a) {
         a.du_pdv += t.du_pdv[l];

@@ -2,7 +2,7 @@
 #include "app/BuildInfo.hpp"
 
 #include "core/Types.hpp"
-#include "neighbors/NeighborLoop.hpp"
+#include "neighbors/PairLanes.hpp"
 
 #include <hdf5.h>
 #include <mpi.h>

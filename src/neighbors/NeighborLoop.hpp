@@ -12,22 +12,10 @@
 #include "Math.hpp"
 #include "Pair.hpp"
 #include "neighbors/NeighborList.hpp"
+#include "neighbors/PairLanes.hpp"
 
 #include <string>
 #include <type_traits>
-
-// How many neighbours the lane form takes at a time on the host. The lanes pay where the
-// target has vector gathers (AVX2, AVX-512, SVE: j's fields are scattered over memory), 1.2-1.9
-// x per pass (docs/performance.md); without them (SSE2, the x86-64 baseline) 32 lanes cost
-// 15-25%, so there one pair at a time. Free of __CUDA_ARCH__: both of nvcc's passes must see
-// the same traversal; a device thread, one lane already, takes one pair at a time inside it.
-#if !defined(BILLOW_PAIR_LANES)
-#if defined(__AVX2__) || defined(__AVX512F__) || defined(__ARM_FEATURE_SVE)
-#define BILLOW_PAIR_LANES 32
-#else
-#define BILLOW_PAIR_LANES 1
-#endif
-#endif
 
 namespace billow {
 

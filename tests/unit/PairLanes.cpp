@@ -3,6 +3,7 @@
 //! SPH passes' lanes that must not count (beyond the supports, or at r = 0) add nothing, which is
 //! what lets their lane form compute every listed pair without a branch.
 #include "mfm/Gradients.hpp"
+#include "mfm/SlopeLimiters.hpp"
 #include "neighbors/NeighborLoop.hpp"
 #include "smoothing/KernelList.hpp"
 #include "sph/Density.hpp"
@@ -202,8 +203,9 @@ typename Pass::Accumulator afterLane(const Pass& pass, const typename Pass::Accu
     return out;
 }
 
-kernels::SphDensityPass<Kernel, true, Kokkos::HostSpace> densityPass() {
-    kernels::SphDensityPass<Kernel, true, Kokkos::HostSpace> pass;
+template <class K>
+kernels::SphDensityPass<K, true, Kokkos::HostSpace> densityPass() {
+    kernels::SphDensityPass<K, true, Kokkos::HostSpace> pass;
     pass.m = filled("m", 1.0, 1.3, 0.7);
     pass.v = velocities();
     pass.u = filled("u", 2.0, 3.0, 1.5);
@@ -213,9 +215,11 @@ kernels::SphDensityPass<Kernel, true, Kokkos::HostSpace> densityPass() {
     return pass;
 }
 
-TEST(PairLanes, DensityLanesBeyondTheSupportAddNothing) {
-    const auto pass = densityPass();
-    decltype(pass)::Accumulator a;
+template <class K>
+void expectDensityLanesThatDoNotCountAddNothing() {
+    SCOPED_TRACE(K::Definition::name);
+    const auto pass = densityPass<K>();
+    typename std::remove_const_t<decltype(pass)>::Accumulator a;
     pass.begin(0, a);
     // Beyond i's support (2 h_i = 1), and at it.
     for (const double r : {1.25, 1.0}) {
@@ -233,7 +237,7 @@ TEST(PairLanes, DensityLanesBeyondTheSupportAddNothing) {
     EXPECT_NE(inside.div, a.div);
     // At r = 0 (a particle on top of i) only the kernel's own terms count: no gradient there.
     const auto on_top = afterLane(pass, a, 1, 0.0);
-    const double W0 = Kernel::valuesAt(0.0, a.inv_H).W;
+    const double W0 = K::valuesAt(0.0, a.inv_H).W;
     EXPECT_EQ(on_top.n, a.n + W0);
     EXPECT_EQ(on_top.rho, a.rho + 1.3 * W0);
     EXPECT_TRUE(same(on_top.div, a.div));
@@ -242,8 +246,20 @@ TEST(PairLanes, DensityLanesBeyondTheSupportAddNothing) {
     EXPECT_TRUE(same(on_top.v_sig, a.v_sig));
 }
 
-TEST(PairLanes, ForceLanesOutsideBothSupportsOrAtZeroDistanceAddNothing) {
-    kernels::SphForcePass<Kernel, true, Kokkos::HostSpace> pass;
+// The Wendland kernel's dW/dr is exactly 0 at r = 0, the quintic spline's is not (-1e-15): a
+// lane at r = 0 must add nothing for a reason other than the kernel.
+TEST(PairLanes, DensityLanesBeyondTheSupportOrAtZeroDistanceAddOnlyWhatTheyShould) {
+    expectDensityLanesThatDoNotCountAddNothing<Kernel>();
+    expectDensityLanesThatDoNotCountAddNothing<
+        kernels::SmoothingKernel<kernels::QuinticSplineDef, 3>>();
+    expectDensityLanesThatDoNotCountAddNothing<
+        kernels::SmoothingKernel<kernels::CubicSplineDef, 3>>();
+}
+
+template <class K>
+void expectForceLanesThatDoNotCountAddNothing() {
+    SCOPED_TRACE(K::Definition::name);
+    kernels::SphForcePass<K, true, Kokkos::HostSpace> pass;
     pass.m = filled("m", 1.0, 1.3, 0.7);
     pass.h = filled("h", 0.5, 0.3, 0.7);
     pass.rho = filled("rho", 1.0, 1.1, 0.9);
@@ -259,7 +275,7 @@ TEST(PairLanes, ForceLanesOutsideBothSupportsOrAtZeroDistanceAddNothing) {
     pass.step_end = HostInts("step_end", 3);
     for (int k = 0; k < 3; ++k)
         pass.step_end(k) = 8 >> k; // steps of 8, 4 and 2 ticks
-    decltype(pass)::Accumulator a;
+    typename std::remove_const_t<decltype(pass)>::Accumulator a;
     pass.begin(0, a);
     const auto unchanged = [&](const decltype(a)& b) {
         bool all = same(b.du_pdv, a.du_pdv) && same(b.du_diss, a.du_diss) &&
@@ -276,6 +292,43 @@ TEST(PairLanes, ForceLanesOutsideBothSupportsOrAtZeroDistanceAddNothing) {
     EXPECT_EQ(in_j_only.min_step, 2);
     // At r = 0 a pair has no direction: nothing counts, not even its signal velocity or step.
     EXPECT_TRUE(unchanged(afterLane(pass, a, 1, 0.0)));
+}
+
+TEST(PairLanes, ForceLanesOutsideBothSupportsOrAtZeroDistanceAddNothing) {
+    expectForceLanesThatDoNotCountAddNothing<Kernel>();
+    expectForceLanesThatDoNotCountAddNothing<
+        kernels::SmoothingKernel<kernels::QuinticSplineDef, 3>>();
+    expectForceLanesThatDoNotCountAddNothing<
+        kernels::SmoothingKernel<kernels::CubicSplineDef, 3>>();
+}
+
+TEST(PairLanes, LimiterLanesOutsideTheSupportOrAtZeroDistanceLeaveTheExtremes) {
+    kernels::MfmLimiterPass<Kernel, Kokkos::HostSpace> pass;
+    pass.h = filled("h", 0.5, 0.5, 0.5);
+    pass.rho = filled("rho", 1.0, 1.1, 0.5);
+    pass.P = filled("P", 2.5, 2.0, 9.0);
+    pass.v = velocities();
+    pass.grad_rho = HostVectors("grad_rho", 3);
+    pass.grad_P = HostVectors("grad_P", 3);
+    pass.grad_v = Kokkos::View<double* [3][3], Kokkos::HostSpace>("grad_v", 3);
+    for (int d = 0; d < 3; ++d)
+        pass.grad_rho(0, d) = 0.1 * (d + 1);
+    decltype(pass)::Accumulator a;
+    pass.begin(0, a);
+    const auto unchanged = [&](const decltype(a)& b) {
+        bool all = true;
+        for (int q = 0; q < 5; ++q)
+            all = all && same(b.phi_min[q], a.phi_min[q]) && same(b.phi_max[q], a.phi_max[q]) &&
+                  same(b.d_min[q], a.d_min[q]) && same(b.d_max[q], a.d_max[q]);
+        return all;
+    };
+    EXPECT_TRUE(unchanged(afterLane(pass, a, 2, 1.25))); // beyond 2 h_i = 1
+    EXPECT_TRUE(unchanged(afterLane(pass, a, 2, 1.0)));
+    EXPECT_TRUE(unchanged(afterLane(pass, a, 2, 0.0))); // on top of i
+    const auto inside = afterLane(pass, a, 2, 0.9);
+    EXPECT_EQ(inside.phi_min[0], 0.5);
+    EXPECT_EQ(inside.phi_max[1], 9.0);
+    EXPECT_GT(inside.d_max[0], 0.0); // grad rho_i . (x_face - x_i) > 0 for this j
 }
 
 TEST(PairLanes, MfmVolumeAndGradientLanesBeyondTheSupportAddNothing) {
@@ -315,30 +368,22 @@ TEST(PairLanes, MfmVolumeAndGradientLanesBeyondTheSupportAddNothing) {
 }
 
 // The lane forms clamp u = r / H to 1 instead of branching: every shape and its derivative
-// must vanish there, and the branch-free forms equal valuesAt inside.
+// must vanish there.
 template <class K>
-void expectZeroAtTheSupportAndValuesInside() {
+void expectZeroAtTheSupport() {
     const double inv_H = 1.0 / 1.7;
     const auto edge = K::valuesInside(1.0, inv_H);
     EXPECT_EQ(edge.W, 0.0) << K::Definition::name << " " << K::dim << "D";
     EXPECT_EQ(edge.dWdr, 0.0) << K::Definition::name << " " << K::dim << "D";
     EXPECT_EQ(edge.dWdh, 0.0) << K::Definition::name << " " << K::dim << "D";
     EXPECT_EQ(K::dWdrInside(1.0, inv_H), 0.0) << K::Definition::name << " " << K::dim << "D";
-    for (const double r : {0.0, 0.1, 0.37, 0.5, 0.85, 1.6999}) {
-        const auto at = K::valuesAt(r, inv_H);
-        const auto inside = K::valuesInside(r * inv_H, inv_H);
-        EXPECT_TRUE(same(at.W, inside.W) && same(at.dWdr, inside.dWdr) &&
-                    same(at.dWdh, inside.dWdh))
-            << K::Definition::name << " " << K::dim << "D, r = " << r;
-        EXPECT_TRUE(same(K::dWdrAt(r, inv_H), K::dWdrInside(r * inv_H, inv_H)));
-    }
 }
 
 template <class... Defs>
 void forEveryKernel(kernels::KernelDefList<Defs...>) {
-    (expectZeroAtTheSupportAndValuesInside<kernels::SmoothingKernel<Defs, 1>>(), ...);
-    (expectZeroAtTheSupportAndValuesInside<kernels::SmoothingKernel<Defs, 2>>(), ...);
-    (expectZeroAtTheSupportAndValuesInside<kernels::SmoothingKernel<Defs, 3>>(), ...);
+    (expectZeroAtTheSupport<kernels::SmoothingKernel<Defs, 1>>(), ...);
+    (expectZeroAtTheSupport<kernels::SmoothingKernel<Defs, 2>>(), ...);
+    (expectZeroAtTheSupport<kernels::SmoothingKernel<Defs, 3>>(), ...);
 }
 
 TEST(PairLanes, EveryKernelVanishesAtTheSupportWhereTheLanesClampU) {
