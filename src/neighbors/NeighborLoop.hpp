@@ -53,6 +53,40 @@ struct HasLanes : std::false_type {};
 template <class Pass>
 struct HasLanes<Pass, std::void_t<typename Pass::template Lanes<1>>> : std::true_type {};
 
+//! Adds the neighbours of row i (at xi) to `acc`, `HostLanes` at a time on the host where the
+//! pass has the lane form. A function of its own: nvcc's extended lambdas may not capture a
+//! variable first inside `if constexpr`.
+template <int HostLanes, int Dim, class Pass, class Space, class XView>
+KOKKOS_INLINE_FUNCTION void accumulateRow(const NeighborList<Dim, Space>& list, const XView& x,
+                                          const Pass& pass, const Index i, const double (&xi)[Dim],
+                                          typename Pass::Accumulator& acc) {
+    if constexpr (HasLanes<Pass>::value) {
+#if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)
+        constexpr int kLanes = 1;
+#else
+        constexpr int kLanes = HostLanes;
+#endif
+        // The terms of kLanes neighbours first, in a loop without branches that the compiler
+        // vectorises, then their sums in list order: the same sums, to the bit, as one pair at
+        // a time.
+        forEachListedRun(list, i, [&](const Index* row, const int n) {
+            for (int first = 0; first < n; first += kLanes) {
+                const int lanes = n - first < kLanes ? n - first : kLanes;
+                typename Pass::template Lanes<kLanes> terms;
+                for (int l = 0; l < lanes; ++l) {
+                    const Index j = row[first + l];
+                    pass.pairTerms(acc, j, pairGeometry<Dim>(xi, x, j), terms, l);
+                }
+                for (int l = 0; l < lanes; ++l)
+                    Pass::addTerms(terms, l, acc);
+            }
+        });
+    } else {
+        forEachListed(
+            list, i, [&](const Index j) { pass.interact(i, j, pairGeometry<Dim>(xi, x, j), acc); });
+    }
+}
+
 //! The traversal; a pass with the lane form takes `HostLanes` neighbours at a time on the host.
 template <int HostLanes, int Dim, class Pass, class Space, class Rows>
 void neighborTraversal(const std::string& label, const NeighborList<Dim, Space>& list,
@@ -66,32 +100,7 @@ void neighborTraversal(const std::string& label, const NeighborList<Dim, Space>&
             double xi[Dim];
             for (int d = 0; d < Dim; ++d)
                 xi[d] = x(i, d);
-            if constexpr (HasLanes<Pass>::value) {
-#if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)
-                constexpr int kLanes = 1;
-#else
-                constexpr int kLanes = HostLanes;
-#endif
-                // The terms of kLanes neighbours first, in a loop without branches that the
-                // compiler vectorises, then their sums in list order: the same sums, to the
-                // bit, as one pair at a time.
-                forEachListedRun(list, i, [&](const Index* row, const int n) {
-                    for (int first = 0; first < n; first += kLanes) {
-                        const int lanes = n - first < kLanes ? n - first : kLanes;
-                        typename Pass::template Lanes<kLanes> terms;
-                        for (int l = 0; l < lanes; ++l) {
-                            const Index j = row[first + l];
-                            pass.pairTerms(acc, j, pairGeometry<Dim>(xi, x, j), terms, l);
-                        }
-                        for (int l = 0; l < lanes; ++l)
-                            Pass::addTerms(terms, l, acc);
-                    }
-                });
-            } else {
-                forEachListed(list, i, [&](const Index j) {
-                    pass.interact(i, j, pairGeometry<Dim>(xi, x, j), acc);
-                });
-            }
+            accumulateRow<HostLanes>(list, x, pass, i, xi, acc);
             pass.finish(i, acc);
         });
 }

@@ -119,6 +119,18 @@ void expectSameBits(const ProbeResult& got, const ProbeResult& ref, const char* 
     }
 }
 
+// Outside the TEST body: nvcc allows no device lambda in a class' private member function.
+void fillRadiusAndValue(const ParticleSet<3>& p, const ScalarView<>& radius,
+                        const ScalarView<>& value) {
+    const auto h = p.h;
+    const auto x = p.x;
+    Kokkos::parallel_for(
+        "test::fill", Kokkos::RangePolicy<ExecSpace>(0, p.nLocal()), KOKKOS_LAMBDA(const Index i) {
+            radius(i) = 2.0 * h(i);
+            value(i) = 1.0 + x(i, 0) / 3.0 - x(i, 1) * x(i, 2) / 7.0;
+        });
+}
+
 TEST(PairLanes, LanesSumInListOrderWhateverTheirNumberAndTheListForm) {
     if (!std::is_same_v<MemSpace, Kokkos::HostSpace>)
         GTEST_SKIP() << "the reference repeats the host's arithmetic (a device may fuse it)";
@@ -128,13 +140,7 @@ TEST(PairLanes, LanesSumInListOrderWhateverTheirNumberAndTheListForm) {
     const double L = 5.0;
     auto p = test::makeParticles<3>(n, L, 0.3, 1.1, test::Layout::Random, 17);
     ScalarView<> radius("radius", n), value("value", n);
-    const auto h = p.h;
-    const auto x = p.x;
-    Kokkos::parallel_for(
-        "test::fill", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const Index i) {
-            radius(i) = 2.0 * h(i);
-            value(i) = 1.0 + x(i, 0) / 3.0 - x(i, 1) * x(i, 2) / 7.0;
-        });
+    fillRadiusAndValue(p, radius, value);
     kernels::Vec<3> lo, hi;
     for (int d = 0; d < 3; ++d) {
         lo[d] = 0.0;
