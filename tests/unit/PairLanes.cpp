@@ -164,6 +164,9 @@ TEST(PairLanes, LanesSumInListOrderWhateverTheirNumberAndTheListForm) {
 
 // The SPH passes on three host particles: i = 0, and j = 1 or 2 placed as each case needs.
 using Kernel = kernels::SmoothingKernel<kernels::WendlandC6Def, 3>;
+// The other two kernels the SPH lane tests run with: the quintic spline's dW/dr(0) is not 0.
+using Quintic = kernels::SmoothingKernel<kernels::QuinticSplineDef, 3>;
+using Cubic = kernels::SmoothingKernel<kernels::CubicSplineDef, 3>;
 using HostScalars = Kokkos::View<double*, Kokkos::HostSpace>;
 using HostVectors = Kokkos::View<double* [3], Kokkos::HostSpace>;
 using HostInts = Kokkos::View<int*, Kokkos::HostSpace>;
@@ -256,10 +259,8 @@ void expectDensityLanesThatDoNotCountAddNothing() {
 // lane at r = 0 must add nothing for a reason other than the kernel.
 TEST(PairLanes, DensityLanesBeyondTheSupportOrAtZeroDistanceAddOnlyWhatTheyShould) {
     expectDensityLanesThatDoNotCountAddNothing<Kernel>();
-    expectDensityLanesThatDoNotCountAddNothing<
-        kernels::SmoothingKernel<kernels::QuinticSplineDef, 3>>();
-    expectDensityLanesThatDoNotCountAddNothing<
-        kernels::SmoothingKernel<kernels::CubicSplineDef, 3>>();
+    expectDensityLanesThatDoNotCountAddNothing<Quintic>();
+    expectDensityLanesThatDoNotCountAddNothing<Cubic>();
 }
 
 template <class K>
@@ -302,10 +303,8 @@ void expectForceLanesThatDoNotCountAddNothing() {
 
 TEST(PairLanes, ForceLanesOutsideBothSupportsOrAtZeroDistanceAddNothing) {
     expectForceLanesThatDoNotCountAddNothing<Kernel>();
-    expectForceLanesThatDoNotCountAddNothing<
-        kernels::SmoothingKernel<kernels::QuinticSplineDef, 3>>();
-    expectForceLanesThatDoNotCountAddNothing<
-        kernels::SmoothingKernel<kernels::CubicSplineDef, 3>>();
+    expectForceLanesThatDoNotCountAddNothing<Quintic>();
+    expectForceLanesThatDoNotCountAddNothing<Cubic>();
 }
 
 TEST(PairLanes, LimiterLanesOutsideTheSupportOrAtZeroDistanceLeaveTheExtremes) {
