@@ -17,22 +17,22 @@ namespace billow::kernels {
 //! opening half step (if `opening`), kept apart because they land at different kicks. If q
 //! was evaluated too, its own kicks carry the pair over its own half steps, and w is the
 //! difference (zero with global steps). Must run on the state the flux pass saw.
-template <class Kernel, class Riemann, class Mem, bool Viscosity = false>
+template <class Kernel, class Riemann, class Mem, bool Viscosity = false, bool Pairwise = false>
 struct MfmReactionPass {
     static constexpr int Dim = Kernel::dim; //!< dimension
     using Scalars = Kokkos::View<double*, Mem>;
     using Vectors = Kokkos::View<double* [Dim], Mem>;
     using Ints = Kokkos::View<int*, Mem>;
 
-    MfmFace<Kernel, Riemann, Mem, Viscosity> face; //!< the pair arithmetic of the flux pass
-    double tick;                                   //!< seconds per integer time unit
-    int ti_now;                                    //!< current integer time
-    int evaluation;                                //!< index of the flux evaluation being answered
-    bool closing, opening;                         //!< which of the owner's half steps to answer
-    Ints evaluated_at, evaluated_step;             //!< from the flux pass, locals and ghosts
-    Ints step_end;                //!< owners' new step ends (opening), locals and ghosts
-    Vectors closing_p, opening_p; //!< output: momentum impulses on q (locals)
-    Scalars closing_E, opening_E; //!< output: energy impulses on q (locals)
+    MfmFace<Kernel, Riemann, Mem, Viscosity, Pairwise> face; //!< the flux pass' pair arithmetic
+    double tick;                                             //!< seconds per integer time unit
+    int ti_now;                                              //!< current integer time
+    int evaluation;                    //!< index of the flux evaluation being answered
+    bool closing, opening;             //!< which of the owner's half steps to answer
+    Ints evaluated_at, evaluated_step; //!< from the flux pass, locals and ghosts
+    Ints step_end;                     //!< owners' new step ends (opening), locals and ghosts
+    Vectors closing_p, opening_p;      //!< output: momentum impulses on q (locals)
+    Scalars closing_E, opening_E;      //!< output: energy impulses on q (locals)
 
     //! Impulse sums, held in registers.
     struct Accumulator {
@@ -56,6 +56,18 @@ struct MfmReactionPass {
         a.q_new_step = step_end(q) - ti_now;
     }
 
+    //! The owner's arithmetic: its rate on p for the geometry p sees (dx_p = -dx_q). A function
+    //! of its own, which the compiler keeps out of line: inlined, the face made the loop over
+    //! the pairs whose early return is taken (all of them with global steps) twice as slow.
+    KOKKOS_INLINE_FUNCTION bool ownerRate(int p, int q, const PairGeometry<Dim>& pair,
+                                          double (&dp)[Dim], double& dE) const {
+        PairGeometry<Dim> from_p = pair;
+        for (int d = 0; d < Dim; ++d)
+            from_p.dx[d] = -pair.dx[d];
+        return face.onFirst(face.particle(p), face.particle(q), from_p,
+                            Kernel::inverseSupport(face.h(p)), dp, dE);
+    }
+
     //! Adds the reaction of owner p.
     KOKKOS_INLINE_FUNCTION void interact(int q, int p, const PairGeometry<Dim>& pair,
                                          Accumulator& a) const {
@@ -71,12 +83,8 @@ struct MfmReactionPass {
                     : 0.0;
         if (w_close == 0.0 && w_open == 0.0) // equal steps (always with global steps)
             return;
-        // The owner's arithmetic: its rate on p for the geometry p sees (dx_p = -dx_q).
-        PairGeometry<Dim> from_p = pair;
-        for (int d = 0; d < Dim; ++d)
-            from_p.dx[d] = -pair.dx[d];
         double dp[Dim], dE = 0.0;
-        if (!face.onFirst(p, q, from_p, dp, dE))
+        if (!ownerRate(p, q, pair, dp, dE))
             return;
         for (int d = 0; d < Dim; ++d) {
             a.dp_close[d] -= dp[d] * w_close;

@@ -24,8 +24,8 @@ BILLOW_FUNCTION double reconstruct(double phi_i, const double (&grad)[Dim],
 //! (without changing sign: a positive quantity stays positive).
 BILLOW_FUNCTION double pairwiseLimit(double phi_face, double phi_i, double phi_j, double f,
                                      double psi1, double psi2) {
-    if (phi_i == phi_j)
-        return phi_i;
+    // Every case computed and one selected, without a branch, so that a loop over faces
+    // vectorises (kernels/mfm/Flux.hpp); the equal case's NaNs (0 / 0) are never selected.
     const double diff = math::abs(phi_i - phi_j);
     const double d1 = psi1 * diff, d2 = psi2 * diff;
     const double mean = phi_i + f * (phi_j - phi_i);
@@ -33,12 +33,12 @@ BILLOW_FUNCTION double pairwiseLimit(double phi_face, double phi_i, double phi_j
     // Beyond the range by d1, unless that crosses zero: then shrink towards zero instead.
     const double below = (lo - d1) * lo > 0.0 ? lo - d1 : lo / (1.0 + d1 / math::abs(lo));
     const double above = (hi + d1) * hi > 0.0 ? hi + d1 : hi / (1.0 + d1 / math::abs(hi));
-    if (phi_i < phi_j) {
-        const double capped = mean + d2 < phi_face ? mean + d2 : phi_face;
-        return below > capped ? below : capped;
-    }
+    const double capped = mean + d2 < phi_face ? mean + d2 : phi_face;
+    const double rising = below > capped ? below : capped;
     const double floored = mean - d2 > phi_face ? mean - d2 : phi_face;
-    return above < floored ? above : floored;
+    const double falling = above < floored ? above : floored;
+    const double limited = phi_i < phi_j ? rising : falling;
+    return phi_i == phi_j ? phi_i : limited;
 }
 
 } // namespace billow::kernels

@@ -94,36 +94,37 @@ struct MfmLimiterPass {
     //! Pair terms of `L` neighbours at a time (the lane form of NeighborLoop.hpp).
     template <int L>
     struct Lanes {
-        double phi[Q][L];   //!< phi_j
-        double delta[Q][L]; //!< Delta phi_ij = grad phi_i . (x_face - x_i)
-        bool counts[L];     //!< j inside i's support and apart from i
+        double phi[Q][L];   //!< phi_j (phi_i where j does not count)
+        double delta[Q][L]; //!< Delta phi_ij = grad phi_i . (x_face - x_i) (0 where j does not)
     };
 
-    //! Lane l: neighbour j, counted only inside i's support.
+    //! Lane l: neighbour j, counted only inside i's support. A lane that does not count gets
+    //! phi_i and 0, which no extreme passes (phi_min <= phi_i <= phi_max and d_min <= 0 <=
+    //! d_max from the start), so that adding it needs no branch.
     template <int L>
     KOKKOS_INLINE_FUNCTION void pairTerms(const Accumulator& a, const int j,
                                           const PairGeometry<Dim>& pair, Lanes<L>& t,
                                           const int l) const {
-        t.counts[l] = (pair.r < 2.0 * a.h_i) & (pair.r > 0.0); // & : no branch
-        t.phi[0][l] = rho(j);
-        t.phi[1][l] = P(j);
+        const bool counts = (pair.r < 2.0 * a.h_i) & (pair.r > 0.0); // & : no branch
+        double phi_j[Q];
+        phi_j[0] = rho(j);
+        phi_j[1] = P(j);
         for (int d = 0; d < Dim; ++d)
-            t.phi[2 + d][l] = v(j, d);
+            phi_j[2 + d] = v(j, d);
         // Offset of the face from x_i: f (x_j - x_i), with pair.dx = x_i - x_j.
         const double f = faceFraction(a.h_i, h(j));
         for (int q = 0; q < Q; ++q) {
             double delta = 0.0;
             for (int d = 0; d < Dim; ++d)
                 delta -= a.grad[q][d] * f * pair.dx[d];
-            t.delta[q][l] = delta;
+            t.phi[q][l] = counts ? phi_j[q] : a.phi[q];
+            t.delta[q][l] = counts ? delta : 0.0;
         }
     }
 
     //! Adds lane l to the extremes.
     template <int L>
     KOKKOS_INLINE_FUNCTION static void addTerms(const Lanes<L>& t, const int l, Accumulator& a) {
-        if (!t.counts[l])
-            return;
         for (int q = 0; q < Q; ++q) {
             const double phi_j = t.phi[q][l], delta = t.delta[q][l];
             a.phi_min[q] = phi_j < a.phi_min[q] ? phi_j : a.phi_min[q];

@@ -168,11 +168,12 @@ BILLOW_FUNCTION Primitive1d sampleVacuum(const Primitive1d& L, const Primitive1d
 //! True when the Riemann problem has vacuum: a vacuum initial state (rho <= 0), or vacuum
 //! generated because the pressure positivity condition (Toro 4.40) fails.
 BILLOW_FUNCTION bool hasVacuum(const Primitive1d& L, const Primitive1d& R, double gamma) {
-    if (!(L.rho > 0.0) || !(R.rho > 0.0))
-        return true;
+    // Without a branch (bitwise operators, the sound speeds computed even for an empty side),
+    // so that a loop over MFM faces vectorises (kernels/mfm/Flux.hpp).
+    const bool empty = !(L.rho > 0.0) | !(R.rho > 0.0);
     const double du_crit =
         2.0 / (gamma - 1.0) * (Impl::soundSpeed(L, gamma) + Impl::soundSpeed(R, gamma));
-    return du_crit <= R.u - L.u;
+    return empty | (du_crit <= R.u - L.u);
 }
 
 //! Star-region pressure, velocity and densities of the Riemann problem (L, R) (Toro §4.3).

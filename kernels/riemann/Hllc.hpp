@@ -22,9 +22,10 @@ namespace Impl {
 
 //! q_K of Toro eq. 10.61: 1 for a rarefaction, the shock's Mach-number factor otherwise.
 BILLOW_FUNCTION double waveFactor(double p_star, double p_K, double gamma) {
-    if (p_star <= p_K)
-        return 1.0;
-    return math::sqrt(1.0 + (gamma + 1.0) / (2.0 * gamma) * (p_star / p_K - 1.0));
+    // Both branches computed, one selected: a loop over faces vectorises (the root's argument
+    // stays positive for p_star >= 0, p_K > 0 and gamma >= 1).
+    const double shock = math::sqrt(1.0 + (gamma + 1.0) / (2.0 * gamma) * (p_star / p_K - 1.0));
+    return p_star <= p_K ? 1.0 : shock;
 }
 
 } // namespace Impl
@@ -33,8 +34,9 @@ BILLOW_FUNCTION double waveFactor(double p_star, double p_K, double gamma) {
 //! a negative HLLC pressure (strong rarefactions, where the two-wave model undershoots) is
 //! clipped to zero so that no face ever pulls on the gas.
 BILLOW_FUNCTION ContactState hllcContact(const Primitive1d& L, const Primitive1d& R, double gamma) {
-    if (hasVacuum(L, R, gamma))
-        return {0.0, 0.0, true};
+    // The vacuum case is selected at the end instead of returned early: without a branch, a
+    // loop over faces vectorises (kernels/mfm/Flux.hpp).
+    const bool vacuum = hasVacuum(L, R, gamma);
     const double a_L = math::sqrt(gamma * L.p / L.rho);
     const double a_R = math::sqrt(gamma * R.p / R.rho);
     // Primitive-variable pressure estimate (eq. 10.67), only to pick the wave speeds.
@@ -46,7 +48,8 @@ BILLOW_FUNCTION ContactState hllcContact(const Primitive1d& L, const Primitive1d
     const double m_R = R.rho * (S_R - R.u); // > 0
     const double S_star = (R.p - L.p + m_L * L.u - m_R * R.u) / (m_L - m_R);
     const double p_star = L.p + m_L * (S_star - L.u);
-    return {p_star > 0.0 ? p_star : 0.0, S_star, false};
+    const double p_clipped = p_star > 0.0 ? p_star : 0.0;
+    return {vacuum ? 0.0 : p_clipped, vacuum ? 0.0 : S_star, vacuum};
 }
 
 } // namespace billow::kernels::riemann

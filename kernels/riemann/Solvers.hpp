@@ -10,6 +10,7 @@ namespace billow::kernels::riemann {
 //! HLLC (Toro 2009, ch. 10): the default.
 struct HllcSolver {
     static constexpr const char* name = "hllc"; //!< deck name (mfm.riemann)
+    static constexpr bool vectorises = true;    //!< no branch: a loop over faces vectorises
     //! Contact state of (L, R).
     BILLOW_FUNCTION static ContactState contact(const Primitive1d& L, const Primitive1d& R,
                                                 double gamma) {
@@ -20,6 +21,7 @@ struct HllcSolver {
 //! The exact iterative solver (Toro 2009, ch. 4): the reference, at several times the cost.
 struct ExactSolver {
     static constexpr const char* name = "exact"; //!< deck name (mfm.riemann)
+    static constexpr bool vectorises = false;    //!< iterates until converged
     //! Contact state of (L, R).
     BILLOW_FUNCTION static ContactState contact(const Primitive1d& L, const Primitive1d& R,
                                                 double gamma) {

@@ -54,7 +54,12 @@ struct SmoothingKernel {
     //! W at r for inv_H = 1 / (2h) (inverseSupport), without a division.
     BILLOW_FUNCTION static double WAt(double r, double inv_H) {
         const double u = r * inv_H;
-        return u < 1.0 ? norm * inversePower(inv_H) * Def::template w<Dim>(u) : 0.0;
+        return u < 1.0 ? WInside(u, inv_H) : 0.0;
+    }
+
+    //! WAt for u = r / H in [0, 1] without the branch (see valuesInside).
+    BILLOW_FUNCTION static double WInside(double u, double inv_H) {
+        return norm * inversePower(inv_H) * Def::template w<Dim>(u);
     }
 
     //! Radial derivative dW/dr at (r, h).

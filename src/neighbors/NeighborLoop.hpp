@@ -47,11 +47,20 @@ KOKKOS_FORCEINLINE_FUNCTION kernels::PairGeometry<Dim> pairGeometry(const double
     return pair;
 }
 
-//! Whether a pass has the lane form: Lanes<L>, pairTerms and addTerms instead of interact.
+//! Whether a pass that has both forms prefers interact (`static constexpr bool use_lanes =
+//! false`): one whose pair body would not vectorise, where computing the list's padding would
+//! cost more than the branch that skips it.
+template <class Pass, class = void>
+struct UsesLanes : std::true_type {};
+template <class Pass>
+struct UsesLanes<Pass, std::void_t<decltype(Pass::use_lanes)>>
+    : std::bool_constant<Pass::use_lanes> {};
+
+//! Whether a pass takes the lane form: Lanes<L>, pairTerms and addTerms instead of interact.
 template <class Pass, class = void>
 struct HasLanes : std::false_type {};
 template <class Pass>
-struct HasLanes<Pass, std::void_t<typename Pass::template Lanes<1>>> : std::true_type {};
+struct HasLanes<Pass, std::void_t<typename Pass::template Lanes<1>>> : UsesLanes<Pass> {};
 
 //! Adds the neighbours of row i (at xi) to `acc`, `HostLanes` at a time on the host where the
 //! pass has the lane form. A function of its own: nvcc's extended lambdas may not capture a

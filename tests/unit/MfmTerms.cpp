@@ -201,8 +201,8 @@ TEST(MfmTerms, FaceAreaIsAntisymmetric) {
         }
     const double dx[3] = {0.3, -0.1, 0.2}, dx_back[3] = {-0.3, 0.1, -0.2};
     double A_ij[3], A_ji[3];
-    faceArea(B_i, 0.7, 1.0 / 3.0, B_j, 0.4, 0.5, dx, A_ij);
-    faceArea(B_j, 0.4, 0.5, B_i, 0.7, 1.0 / 3.0, dx_back, A_ji);
+    faceArea(B_i.a, 0.7, 1.0 / 3.0, B_j.a, 0.4, 0.5, dx, A_ij);
+    faceArea(B_j.a, 0.4, 0.5, B_i.a, 0.7, 1.0 / 3.0, dx_back, A_ji);
     for (int d = 0; d < 3; ++d)
         EXPECT_EQ(A_ij[d], -A_ji[d]); // bitwise: the flux pass relies on it
 }

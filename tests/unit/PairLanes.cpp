@@ -1,7 +1,8 @@
 //! \brief The pair loops' lane form (src/neighbors/NeighborLoop.hpp): the same sums, to the bit,
 //! as one pair at a time in list order, whatever the lane count and the list's form; and the
-//! SPH passes' lanes that must not count (beyond the supports, or at r = 0) add nothing, which is
-//! what lets their lane form compute every listed pair without a branch.
+//! SPH and MFM passes' lanes that must not count (beyond the supports, or at r = 0) add nothing,
+//! which is what lets their lane form compute every listed pair without a branch.
+#include "mfm/Flux.hpp"
 #include "mfm/Gradients.hpp"
 #include "mfm/SlopeLimiters.hpp"
 #include "neighbors/NeighborLoop.hpp"
@@ -169,6 +170,7 @@ using Quintic = kernels::SmoothingKernel<kernels::QuinticSplineDef, 3>;
 using Cubic = kernels::SmoothingKernel<kernels::CubicSplineDef, 3>;
 using HostScalars = Kokkos::View<double*, Kokkos::HostSpace>;
 using HostVectors = Kokkos::View<double* [3], Kokkos::HostSpace>;
+using HostTensors = Kokkos::View<double* [3][3], Kokkos::HostSpace>;
 using HostInts = Kokkos::View<int*, Kokkos::HostSpace>;
 
 HostScalars filled(const std::string& name, const double a, const double b, const double c) {
@@ -315,7 +317,7 @@ TEST(PairLanes, LimiterLanesOutsideTheSupportOrAtZeroDistanceLeaveTheExtremes) {
     pass.v = velocities();
     pass.grad_rho = HostVectors("grad_rho", 3);
     pass.grad_P = HostVectors("grad_P", 3);
-    pass.grad_v = Kokkos::View<double* [3][3], Kokkos::HostSpace>("grad_v", 3);
+    pass.grad_v = HostTensors("grad_v", 3);
     for (int d = 0; d < 3; ++d)
         pass.grad_rho(0, d) = 0.1 * (d + 1);
     decltype(pass)::Accumulator a;
@@ -370,6 +372,133 @@ TEST(PairLanes, MfmVolumeAndGradientLanesBeyondTheSupportAddNothing) {
         EXPECT_TRUE(unchanged) << "gradient, r = " << r;
     }
     EXPECT_NE(afterLane(gradient, g, 2, 0.9).s_rho[0], g.s_rho[0]);
+}
+
+//! The MFM flux pass on three host particles with distinct states, gradients and matrices.
+template <bool Pairwise>
+kernels::MfmFluxPass<Cubic, kernels::riemann::HllcSolver, Kokkos::HostSpace, false, Pairwise>
+fluxPass() {
+    kernels::MfmFluxPass<Cubic, kernels::riemann::HllcSolver, Kokkos::HostSpace, false, Pairwise>
+        pass;
+    auto& f = pass.face;
+    f.params.gizmo_limiter = Pairwise;
+    f.m = filled("m", 1.0, 1.3, 0.7);
+    f.h = filled("h", 0.5, 0.4, 0.7);
+    f.rho = filled("rho", 1.0, 1.1, 0.9);
+    f.P = filled("P", 2.5, 2.0, 3.0);
+    f.v = velocities();
+    f.grad_rho = HostVectors("grad_rho", 3);
+    f.grad_P = HostVectors("grad_P", 3);
+    f.B = HostTensors("B", 3);
+    f.grad_v = HostTensors("grad_v", 3);
+    for (int k = 0; k < 3; ++k)
+        for (int d = 0; d < 3; ++d) {
+            f.grad_rho(k, d) = 0.2 * (d + 1) - 0.1 * k;
+            f.grad_P(k, d) = -0.3 * d + 0.2 * k;
+            for (int e = 0; e < 3; ++e) {
+                f.grad_v(k, d, e) = 0.05 * (d - e) + 0.02 * k;
+                f.B(k, d, e) = (d == e ? 2.0 + k : 0.1 * (d + e));
+            }
+        }
+    f.id = Kokkos::View<std::int64_t*, Kokkos::HostSpace>("id", 3);
+    for (int k = 0; k < 3; ++k)
+        f.id(k) = 10 - 3 * k; // i = 0 has the highest ID: it is b of its pairs
+    pass.c = filled("c", 1.0, 1.2, 0.9);
+    pass.step_begin = HostInts("step_begin", 3);
+    pass.step_end = HostInts("step_end", 3);
+    for (int k = 0; k < 3; ++k)
+        pass.step_end(k) = 8 >> k; // steps of 8, 4 and 2 ticks
+    return pass;
+}
+
+template <bool Pairwise>
+void expectFluxLanesWithoutAFaceAddNoFlux() {
+    SCOPED_TRACE(Pairwise ? "with the pairwise limiter" : "without the pairwise limiter");
+    const auto pass = fluxPass<Pairwise>();
+    typename std::remove_const_t<decltype(pass)>::Accumulator a;
+    pass.begin(0, a);
+    const auto sameFlux = [&](const decltype(a)& b) {
+        bool all = same(b.dE, a.dE);
+        for (int d = 0; d < 3; ++d)
+            all = all && same(b.dp[d], a.dp[d]);
+        return all;
+    };
+    // 2 h_0 = 1, 2 h_2 = 1.4: no face beyond 1.4, but as one pair at a time did, a listed
+    // neighbour's signal velocity and step count.
+    for (const double r : {1.5, 1.4}) {
+        const auto b = afterLane(pass, a, 2, r);
+        EXPECT_TRUE(sameFlux(b)) << "r = " << r;
+        EXPECT_EQ(b.min_step, 2) << "r = " << r;
+    }
+    const auto in_j_only = afterLane(pass, a, 2, 1.2);
+    EXPECT_NE(in_j_only.dp[0], a.dp[0]);
+    EXPECT_NE(in_j_only.dE, a.dE);
+    // At r = 0 nothing counts, not even the signal velocity or the step.
+    const auto on_top = afterLane(pass, a, 1, 0.0);
+    EXPECT_TRUE(sameFlux(on_top));
+    EXPECT_TRUE(same(on_top.v_sig, a.v_sig));
+    EXPECT_EQ(on_top.min_step, a.min_step);
+}
+
+TEST(PairLanes, MfmFluxLanesWithoutAFaceAddNoFlux) {
+    expectFluxLanesWithoutAFaceAddNoFlux<false>();
+    expectFluxLanesWithoutAFaceAddNoFlux<true>();
+}
+
+//! The flux lane of the pair (i, j) on i, at distance r along geometry()'s direction.
+template <class Pass>
+typename Pass::Accumulator fluxOn(const Pass& pass, const int i, const int j, const double r) {
+    typename Pass::Accumulator a;
+    pass.begin(i, a);
+    auto pair = geometry(r);
+    if (i > j) // the geometry is x_i - x_j: the other one sees it reversed
+        for (int d = 0; d < 3; ++d)
+            pair.dx[d] = -pair.dx[d];
+    typename Pass::template Lanes<1> t;
+    pass.pairTerms(a, j, pair, t, 0);
+    Pass::addTerms(t, 0, a);
+    return a;
+}
+
+// The face picks its sides by selection, not by a call per order: i's and j's lanes of a pair
+// must still be exact negatives, whichever of them has the lower ID.
+template <bool Pairwise>
+void expectFluxLanesOfBothSidesCancel() {
+    SCOPED_TRACE(Pairwise ? "with the pairwise limiter" : "without the pairwise limiter");
+    const auto pass = fluxPass<Pairwise>();
+    for (const int j : {1, 2})
+        for (const double r : {0.3, 0.8}) {
+            const auto on_i = fluxOn(pass, 0, j, r);
+            const auto on_j = fluxOn(pass, j, 0, r);
+            EXPECT_NE(on_i.dE, 0.0);
+            EXPECT_EQ(on_i.dE, -on_j.dE) << "j = " << j << ", r = " << r;
+            for (int d = 0; d < 3; ++d)
+                EXPECT_EQ(on_i.dp[d], -on_j.dp[d]) << "j = " << j << ", r = " << r;
+        }
+}
+
+TEST(PairLanes, MfmFluxLanesOfBothSidesOfAPairCancel) {
+    expectFluxLanesOfBothSidesCancel<false>();
+    expectFluxLanesOfBothSidesCancel<true>();
+}
+
+// Where a side's reconstruction leaves rho <= 0, that side's rho and P fall back to first order
+// (by a select): the face is then the one whose side has no rho and P gradients.
+TEST(PairLanes, MfmFluxLaneFallsBackToFirstOrderWhereASideWouldBeNegative) {
+    auto steep = fluxPass<false>();
+    auto first_order = fluxPass<false>(); // fields of its own
+    // Particle 2's density falls by 100 per unit length towards 0: negative at the face.
+    for (int d = 0; d < 3; ++d) {
+        steep.face.grad_rho(2, d) = -100.0 * geometry(1.0).dx[d];
+        first_order.face.grad_rho(2, d) = 0.0;
+        first_order.face.grad_P(2, d) = 0.0;
+    }
+    const auto with_steep = fluxOn(steep, 0, 2, 0.5);
+    const auto with_first_order = fluxOn(first_order, 0, 2, 0.5);
+    EXPECT_TRUE(same(with_steep.dE, with_first_order.dE));
+    for (int d = 0; d < 3; ++d)
+        EXPECT_TRUE(same(with_steep.dp[d], with_first_order.dp[d]));
+    EXPECT_TRUE(std::isfinite(with_steep.dE));
 }
 
 // The lane forms clamp u = r / H to 1 instead of branching: every shape and its derivative

@@ -189,10 +189,19 @@ public:
     //! Riemann fluxes through every face of `rows` (eq. 1.86) and their step limits; tags
     //! `rows` as covered by this evaluation, for the reactions.
     void fluxes(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line) {
-        auto& p = driver.particles();
         ++_evaluation;
-        kernels::MfmFluxPass<Kernel, Riemann, MemSpace, Viscosity> pass;
-        pass.face = face(p);
+        if (_params.gizmo_limiter)
+            fluxesWith<true>(driver, rows, line);
+        else
+            fluxesWith<false>(driver, rows, line);
+    }
+
+    //! fluxes, with or without GIZMO's pairwise limiter.
+    template <bool Pairwise>
+    void fluxesWith(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line) {
+        auto& p = driver.particles();
+        kernels::MfmFluxPass<Kernel, Riemann, MemSpace, Viscosity, Pairwise> pass;
+        pass.face = face<Pairwise>(p);
         pass.tick = line.tick();
         pass.evaluation = _evaluation;
         pass.c = p.scalar(Field::SoundSpeed);
@@ -218,9 +227,19 @@ public:
     //! after the opening kicks.
     void reactions(HydroDriver<dim>& driver, const TimeLine& line, int ti_now, bool closing,
                    bool opening) const {
+        if (_params.gizmo_limiter)
+            reactionsWith<true>(driver, line, ti_now, closing, opening);
+        else
+            reactionsWith<false>(driver, line, ti_now, closing, opening);
+    }
+
+    //! reactions, with or without GIZMO's pairwise limiter (as the fluxes had it).
+    template <bool Pairwise>
+    void reactionsWith(HydroDriver<dim>& driver, const TimeLine& line, int ti_now, bool closing,
+                       bool opening) const {
         auto& p = driver.particles();
-        kernels::MfmReactionPass<Kernel, Riemann, MemSpace, Viscosity> pass;
-        pass.face = face(p);
+        kernels::MfmReactionPass<Kernel, Riemann, MemSpace, Viscosity, Pairwise> pass;
+        pass.face = face<Pairwise>(p);
         pass.tick = line.tick();
         pass.ti_now = ti_now;
         pass.evaluation = _evaluation;
@@ -275,8 +294,10 @@ public:
     }
 
     //! The pair arithmetic's views of the current particle storage.
-    kernels::MfmFace<Kernel, Riemann, MemSpace, Viscosity> face(const ParticleSet<dim>& p) const {
-        kernels::MfmFace<Kernel, Riemann, MemSpace, Viscosity> f;
+    template <bool Pairwise>
+    kernels::MfmFace<Kernel, Riemann, MemSpace, Viscosity, Pairwise>
+    face(const ParticleSet<dim>& p) const {
+        kernels::MfmFace<Kernel, Riemann, MemSpace, Viscosity, Pairwise> f;
         f.params = _params;
         f.m = p.m;
         f.h = p.h;
