@@ -78,9 +78,9 @@ BILLOW_FUNCTION void chooseParticle(const bool first, const FaceParticle<Dim>& x
 //! `Pairwise`: GIZMO's pairwise limiter of the face values (the GIZMO slope limiter's, on when
 //! params.gizmo_limiter), a template parameter since it changes the pair loop.
 //!
-//! The pair arithmetic has no branch (the lane form of src/neighbors/NeighborLoop.hpp): the
-//! pair's sides are selected, every value is computed, and the results of a pair without a
-//! face are not selected.
+//! With HLLC the pair arithmetic has no branch (the lane form of src/neighbors/NeighborLoop.hpp;
+//! the exact solver iterates): the pair's sides are selected, every value is computed, and the
+//! results of a pair without a face are not selected.
 template <class Kernel, class Riemann, class Mem, bool Viscosity = false, bool Pairwise = false>
 struct MfmFace {
     static constexpr int Dim = Kernel::dim; //!< dimension
@@ -315,7 +315,8 @@ struct MfmFluxPass {
     };
 
     //! The traversal takes lanes where the Riemann solver's face vectorises. The exact solver
-    //! iterates: its faces go one pair at a time (interact), skipping the list's padding.
+    //! iterates: its faces go one pair at a time (interact), skipping the list's padding, as
+    //! do HLLC's with one lane (NeighborLoop.hpp).
     static constexpr bool use_lanes = Riemann::vectorises;
 
     //! Lane l: the face of the pair (i, j), its signal velocity and j's step.
@@ -350,8 +351,8 @@ struct MfmFluxPass {
         t.step[l] = (step_end(j) - step_begin(j)) * static_cast<int>(listed);
     }
 
-    //! The pair (i, j) alone (use_lanes false): a lane's terms, with no face computed outside
-    //! both supports, where a lane's face would add +0 (the same sums).
+    //! The pair (i, j) alone (use_lanes false, or one lane): a lane's terms, with no face
+    //! computed outside both supports, where a lane's face would add +0 (the same sums).
     KOKKOS_INLINE_FUNCTION void interact(int, const int j, const PairGeometry<Dim>& pair,
                                          Accumulator& a) const {
         Lanes<1> t;

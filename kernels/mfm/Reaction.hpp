@@ -57,8 +57,9 @@ struct MfmReactionPass {
     }
 
     //! The owner's arithmetic: its rate on p for the geometry p sees (dx_p = -dx_q). A function
-    //! of its own, which the compiler keeps out of line: inlined, the face made the loop over
-    //! the pairs whose early return is taken (all of them with global steps) twice as slow.
+    //! of its own, which GCC 12 keeps out of line (its heuristic; nothing forces it): inlined,
+    //! the face made the loop over the pairs whose early return is taken (all of them with
+    //! equal steps) twice as slow.
     KOKKOS_INLINE_FUNCTION bool ownerRate(int p, int q, const PairGeometry<Dim>& pair,
                                           double (&dp)[Dim], double& dE) const {
         PairGeometry<Dim> from_p = pair;

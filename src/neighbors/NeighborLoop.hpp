@@ -2,11 +2,14 @@
 //!
 //! Particle i accumulates over its list in registers and writes only itself: deterministic and
 //! free of atomics. A pass supplies Accumulator, begin(i, acc), interact(i, j, pair, acc) and
-//! finish(i, acc); it never writes a loop of its own. A pass in the lane form supplies, instead
-//! of interact, Lanes<L> (the terms of L pairs), pairTerms (one lane, without a branch) and
-//! addTerms (one lane into the sums): the traversal computes the terms of L neighbours in a
-//! loop the compiler vectorises, then adds them in list order, so the sums are the same bits
-//! as one pair at a time, whatever L.
+//! finish(i, acc); it never writes a loop of its own. A pass in the lane form supplies Lanes<L>
+//! (the terms of L pairs), pairTerms (one lane, without a branch) and addTerms (one lane into
+//! the sums): the traversal computes the terms of L neighbours in a loop the compiler
+//! vectorises, then adds them in list order, so the sums are the same bits as one pair at a
+//! time, whatever L. A pass may have both forms (MFM's flux pass): the traversal then takes
+//! interact where lanes would not vectorise, with one lane (a GPU thread, a build without
+//! gathers) or where the pass says so (use_lanes = false), so that interact can skip the
+//! list's padding.
 #pragma once
 
 #include "Math.hpp"
@@ -47,9 +50,9 @@ KOKKOS_FORCEINLINE_FUNCTION kernels::PairGeometry<Dim> pairGeometry(const double
     return pair;
 }
 
-//! Whether a pass that has both forms prefers interact (`static constexpr bool use_lanes =
-//! false`): one whose pair body would not vectorise, where computing the list's padding would
-//! cost more than the branch that skips it.
+//! Whether a pass' lanes vectorise: true unless the pass sets `static constexpr bool use_lanes
+//! = false` (a pair body that would not vectorise, where computing the list's padding costs
+//! more than the branch that skips it).
 template <class Pass, class = void>
 struct UsesLanes : std::true_type {};
 template <class Pass>
@@ -62,6 +65,12 @@ struct HasLanes : std::false_type {};
 template <class Pass>
 struct HasLanes<Pass, std::void_t<typename Pass::template Lanes<1>>> : UsesLanes<Pass> {};
 
+//! Whether a pass has interact (one pair at a time).
+template <class Pass, class = void>
+struct HasInteract : std::false_type {};
+template <class Pass>
+struct HasInteract<Pass, std::void_t<decltype(&Pass::interact)>> : std::true_type {};
+
 //! Adds the neighbours of row i (at xi) to `acc`, `HostLanes` at a time on the host where the
 //! pass has the lane form. A function of its own: nvcc's extended lambdas may not capture a
 //! variable first inside `if constexpr`.
@@ -69,12 +78,13 @@ template <int HostLanes, int Dim, class Pass, class Space, class XView>
 KOKKOS_INLINE_FUNCTION void accumulateRow(const NeighborList<Dim, Space>& list, const XView& x,
                                           const Pass& pass, const Index i, const double (&xi)[Dim],
                                           typename Pass::Accumulator& acc) {
-    if constexpr (HasLanes<Pass>::value) {
 #if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)
-        constexpr int kLanes = 1;
+    constexpr int kLanes = 1;
 #else
-        constexpr int kLanes = HostLanes;
+    constexpr int kLanes = HostLanes;
 #endif
+    // One lane computes the padding for nothing: a pass that has interact too takes it there.
+    if constexpr (HasLanes<Pass>::value && (kLanes > 1 || !HasInteract<Pass>::value)) {
         // The terms of kLanes neighbours first, in a loop without branches that the compiler
         // vectorises, then their sums in list order: the same sums, to the bit, as one pair at
         // a time.

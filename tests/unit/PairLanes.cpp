@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -430,6 +431,10 @@ void expectFluxLanesWithoutAFaceAddNoFlux() {
         EXPECT_TRUE(sameFlux(b)) << "r = " << r;
         EXPECT_EQ(b.min_step, 2) << "r = " << r;
     }
+    // Nor does a padding neighbour's non-finite field (here a NaN in its B) reach the sums.
+    auto broken = fluxPass<Pairwise>();
+    broken.face.B(2, 0, 1) = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_TRUE(sameFlux(afterLane(broken, a, 2, 1.5)));
     const auto in_j_only = afterLane(pass, a, 2, 1.2);
     EXPECT_NE(in_j_only.dp[0], a.dp[0]);
     EXPECT_NE(in_j_only.dE, a.dE);
