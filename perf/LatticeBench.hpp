@@ -51,7 +51,8 @@ struct LatticeScene {
             box.length[d] = ics.box[d];
         const double h = Kernel::hForNeighbours(n_ngb, 1.0);
         driver = std::make_unique<HydroDriver<3>>(
-            box, particlesFromHost<3>(ics, scheme->fields(), h), 0.1, Scheme::criterion);
+            box, particlesFromHost<3>(ics, scheme->fields(), scheme->ghostFields(), h), 0.1,
+            Scheme::criterion);
         integrator = std::make_unique<KickDriftKick<Scheme>>(*scheme, *driver, config.time);
         integrator->beginSegment(0.0, 1e3);
         all = integrator->everyone();

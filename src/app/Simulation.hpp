@@ -40,7 +40,8 @@ public:
     //! Builds the particle state from validated host data.
     Simulation(const io::RunConfig& config, const io::Deck& deck, const io::ParticleData& ics)
         : _config(config), _deck(deck), _scheme(config),
-          _driver(makeBox(config, ics), makeParticles(config, _scheme.fields(), ics),
+          _driver(makeBox(config, ics),
+                  makeParticles(config, _scheme.fields(), Scheme::ghostFields(), ics),
                   config.hydro.search_skin, Scheme::criterion, Communicator::world(),
                   config.parallel.imbalance,
                   config.hydro.neighbour_list == "bits" ? NeighborStorage::Bits
@@ -74,14 +75,14 @@ private:
     }
 
     static ParticleSet<Dim> makeParticles(const io::RunConfig& config, FieldMask fields,
-                                          const io::ParticleData& ics) {
+                                          FieldMask ghost_fields, const io::ParticleData& ics) {
         double volume = 1.0;
         for (int d = 0; d < Dim; ++d)
             volume *= ics.box[d];
         const double h =
             Scheme::KernelType::hForNeighbours(config.hydro.neighbours, ics.globalSize() / volume);
         // Each rank starts from its share; the first list build moves particles to their owners.
-        return particlesFromHost<Dim>(ics, fields, h);
+        return particlesFromHost<Dim>(ics, fields, ghost_fields, h);
     }
 
     // The periodic halo only holds images within one box length: fail before any output when

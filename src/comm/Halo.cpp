@@ -286,6 +286,7 @@ template <int Dim>
 void updateGhosts(ParticleSet<Dim>& particles, const Box<Dim>& box, const HaloPlan<Dim>& plan,
                   FieldMask fields) {
     ScopedRegion region("billow::Halo::exchange");
+    particles.requireGhostRows(fields);
     particles.resizeGhosts(plan.n_ghost);
     const Index n_local = particles.nLocal();
     const auto source = plan.source;
@@ -378,6 +379,7 @@ template <int Dim>
 void updateGhosts(ParticleSet<Dim>& particles, const Box<Dim>& box, const HaloPlan<Dim>& plan,
                   FieldMask fields, const HaloSubset& subset) {
     ScopedRegion region("billow::Halo::exchange");
+    particles.requireGhostRows(fields);
     if (particles.nGhost() != plan.n_ghost)
         throw std::logic_error("billow: a subset ghost update before the full one");
     Impl::exchangeGhostFields(particles, box, *plan.comm, fields, subset.source, subset.image,

@@ -108,6 +108,13 @@ public:
     constexpr bool has(FieldMask o) const { return (_bits & o._bits) == o._bits; }
     //! Whether no field is set.
     constexpr bool empty() const { return _bits == 0; }
+    //! The fields in both masks.
+    constexpr FieldMask intersect(FieldMask o) const { return FieldMask(_bits & o._bits); }
+    //! Every core and optional field.
+    static constexpr FieldMask all() {
+        constexpr int bits = kCoreBits + kFieldCount;
+        return FieldMask(bits == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits % 64) - 1);
+    }
 
 private:
     static constexpr int kCoreBits = 5;
@@ -142,5 +149,7 @@ constexpr FieldMask operator|(Field a, Field b) {
 //! Fields every particle carries.
 constexpr FieldMask kCoreFields = FieldBit::Position | FieldBit::Velocity | FieldBit::Mass |
                                   FieldBit::SmoothingLength | FieldBit::Id;
+//! Every field.
+constexpr FieldMask kAllFields = FieldMask::all();
 
 } // namespace billow

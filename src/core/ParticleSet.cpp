@@ -10,9 +10,12 @@ namespace billow {
 
 namespace Impl {
 
-// Grows by 25% so that a slowly growing ghost count does not reallocate every step.
-Index grownCapacity(Index needed, Index current) {
-    return needed <= current ? current : needed + needed / 4 + 16;
+// Room for 25% more ghosts, so that a slowly growing ghost count does not reallocate at every
+// rebuild. The margin is on the ghosts alone: locals change only by migration, which sets the
+// capacity anew.
+Index grownCapacity(Index n_local, Index n_ghost, Index current) {
+    const Index needed = n_local + n_ghost;
+    return needed <= current ? current : needed + n_ghost / 4 + 16;
 }
 
 template <class View>
@@ -28,8 +31,9 @@ void permuteRows(View& view, const IndexView<>& order, Index n) {
 } // namespace Impl
 
 template <int Dim>
-ParticleSet<Dim>::ParticleSet(Index n_local, FieldMask fields)
-    : _n_local(n_local), _fields(fields | kCoreFields) {
+ParticleSet<Dim>::ParticleSet(Index n_local, FieldMask fields, FieldMask ghost_fields)
+    : _n_local(n_local), _fields(fields | kCoreFields),
+      _ghost_fields(_fields.intersect(ghost_fields | kCoreFields)) {
     x = VectorView<Dim>("billow::x", n_local);
     v = VectorView<Dim>("billow::v", n_local);
     m = ScalarView<>("billow::m", n_local);
@@ -61,14 +65,17 @@ ParticleSet<Dim>::ParticleSet(Index n_local, FieldMask fields)
 template <int Dim>
 void ParticleSet<Dim>::allocate(Index capacity) {
     _capacity = capacity;
-    forEachView([&](auto& view, FieldMask) { Kokkos::resize(view, capacity); });
+    forEachView([&](auto& view, FieldMask bit) {
+        if (_ghost_fields.has(bit))
+            Kokkos::resize(view, capacity);
+    });
 }
 
 template <int Dim>
 void ParticleSet<Dim>::resizeGhosts(Index n_ghost) {
     const Index needed = _n_local + n_ghost;
     if (needed > _capacity)
-        allocate(Impl::grownCapacity(needed, _capacity));
+        allocate(Impl::grownCapacity(_n_local, n_ghost, _capacity));
     _n_ghost = n_ghost;
 }
 
@@ -84,6 +91,20 @@ void ParticleSet<Dim>::resetLocal(Index n_local) {
     _n_local = n_local;
     _n_ghost = 0;
     _capacity = n_local;
+}
+
+template <int Dim>
+void ParticleSet<Dim>::requireGhostRows(FieldMask fields) const {
+    if (_ghost_fields.has(fields))
+        return;
+    for (int k = 0; k < kFieldCount; ++k) {
+        const auto f = static_cast<Field>(k);
+        if (fields.has(f) && !_ghost_fields.has(f))
+            throw std::logic_error(std::string("billow: ghosts of ") + nameOf(f) +
+                                   " were asked for, but the scheme gives that field no ghost "
+                                   "rows (its ghostFields())");
+    }
+    throw std::logic_error("billow: ghosts of a field that is not allocated were asked for");
 }
 
 template <int Dim>

@@ -3,6 +3,10 @@
 //! Indices [0, nLocal()) are the particles this rank owns; [nLocal(), nTotal()) are ghosts,
 //! copies of local particles (periodic images) or, under MPI, of other ranks' particles, filled
 //! by the halo step. Kernels read ghosts like any other particle and write only locals.
+//!
+//! Only the fields a scheme reads from neighbours have ghost rows (`ghostFields()`); the others
+//! (accelerations, kicks, step limits, ...) hold the locals alone, so a periodic halo or a
+//! rank's border does not pay for them.
 #pragma once
 
 #include "core/Fields.hpp"
@@ -23,8 +27,10 @@ using IntegerView = Kokkos::View<int*, Space>;
 template <int Dim>
 class ParticleSet {
 public:
-    //! Allocates `n_local` particles with the core fields and the optional fields in `fields`.
-    explicit ParticleSet(Index n_local, FieldMask fields = kCoreFields);
+    //! Allocates `n_local` particles with the core fields and the optional fields in `fields`,
+    //! of which those in `ghost_fields` (and the core fields) will have ghost rows.
+    explicit ParticleSet(Index n_local, FieldMask fields = kCoreFields,
+                         FieldMask ghost_fields = kAllFields);
 
     //! Number of particles owned by this rank.
     Index nLocal() const { return _n_local; }
@@ -36,6 +42,12 @@ public:
     FieldMask fields() const { return _fields; }
     //! Whether an optional field is allocated.
     bool has(Field f) const { return _fields.has(f); }
+    //! Fields with ghost rows: the core fields and the allocated ones of the constructor's
+    //! `ghost_fields`. The others have nLocal() rows.
+    FieldMask ghostFields() const { return _ghost_fields; }
+    //! Throws std::logic_error naming the first of `fields` without ghost rows: a pass that
+    //! reads a field from neighbours must be listed in the scheme's ghost fields.
+    void requireGhostRows(FieldMask fields) const;
 
     //! Sets the number of ghosts, growing storage (and keeping local data) when needed.
     void resizeGhosts(Index n_ghost);
@@ -116,6 +128,7 @@ private:
     Index _n_ghost = 0;
     Index _capacity = 0;
     FieldMask _fields;
+    FieldMask _ghost_fields;
     std::array<ScalarView<>, kFieldCount> _scalars;
     std::array<VectorView<Dim>, kFieldCount> _vectors;
     std::array<TensorView<Dim>, kFieldCount> _tensors;

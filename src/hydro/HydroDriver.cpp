@@ -503,9 +503,9 @@ io::ParticleData HydroDriver<Dim>::toHost(double time, bool checkpoint) const {
 
 template <int Dim>
 ParticleSet<Dim> particlesFromHost(const io::ParticleData& data, FieldMask fields,
-                                   double default_h) {
+                                   FieldMask ghost_fields, double default_h) {
     const Index n = static_cast<Index>(data.size());
-    ParticleSet<Dim> p(n, fields);
+    ParticleSet<Dim> p(n, fields, ghost_fields);
     auto x = Kokkos::create_mirror_view(p.x);
     auto v = Kokkos::create_mirror_view(p.v);
     auto m = Kokkos::create_mirror_view(p.m);
@@ -537,8 +537,8 @@ ParticleSet<Dim> particlesFromHost(const io::ParticleData& data, FieldMask field
 template class HydroDriver<1>;
 template class HydroDriver<2>;
 template class HydroDriver<3>;
-template ParticleSet<1> particlesFromHost(const io::ParticleData&, FieldMask, double);
-template ParticleSet<2> particlesFromHost(const io::ParticleData&, FieldMask, double);
-template ParticleSet<3> particlesFromHost(const io::ParticleData&, FieldMask, double);
+template ParticleSet<1> particlesFromHost(const io::ParticleData&, FieldMask, FieldMask, double);
+template ParticleSet<2> particlesFromHost(const io::ParticleData&, FieldMask, FieldMask, double);
+template ParticleSet<3> particlesFromHost(const io::ParticleData&, FieldMask, FieldMask, double);
 
 } // namespace billow

@@ -165,10 +165,11 @@ private:
     double _displacement = 0.0;
 };
 
-//! Builds a ParticleSet from host data (allocating `fields`), with h from `hydro.neighbours`
-//! where the data has none: h = hForNeighbours(N_ngb, local number density of a uniform fill).
+//! Builds a ParticleSet from host data (allocating `fields`, those of `ghost_fields` with ghost
+//! rows), with h from `hydro.neighbours` where the data has none: h = hForNeighbours(N_ngb,
+//! local number density of a uniform fill).
 template <int Dim>
 ParticleSet<Dim> particlesFromHost(const io::ParticleData& data, FieldMask fields,
-                                   double default_h);
+                                   FieldMask ghost_fields, double default_h);
 
 } // namespace billow

@@ -10,6 +10,10 @@
 
 namespace billow {
 
+//! Fields the wake-up pass reads from neighbours.
+constexpr FieldMask kWakeUpGhosts =
+    FieldBit::Velocity | Field::SoundSpeed | Field::StepBegin | Field::StepEnd;
+
 //! Wakes the inactive particles `rows` next to active ones with much faster signals or much
 //! shorter steps (eq. 2.21; `beta` is the scheme's signal-velocity factor); returns how many.
 //! With `correct_kicks` a woken particle's opening half kick is redone for its shorter step.
@@ -36,9 +40,7 @@ int wakeUpInactive(HydroDriver<Dim>& driver, const IndexView<>& rows, const Time
     pass.rate = p.scalar(Field::ThermalRate);
     pass.kick_thermal = p.scalar(Field::KickThermal);
     pass.woken = woken;
-    driver.pass(label.c_str(),
-                FieldBit::Velocity | Field::SoundSpeed | Field::StepBegin | Field::StepEnd, pass,
-                rows);
+    driver.pass(label.c_str(), kWakeUpGhosts, pass, rows);
     int count = 0;
     Kokkos::deep_copy(count, woken);
     return count;

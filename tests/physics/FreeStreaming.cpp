@@ -69,8 +69,9 @@ void checkFreeStreaming(int cells, double n_ngb) {
     Box<Dim> box;
     for (int d = 0; d < Dim; ++d)
         box.length[d] = ics.box[d];
-    HydroDriver<Dim> driver(box, particlesFromHost<Dim>(ics, scheme.fields(), h0), 0.1,
-                            Scheme::criterion);
+    HydroDriver<Dim> driver(box,
+                            particlesFromHost<Dim>(ics, scheme.fields(), scheme.ghostFields(), h0),
+                            0.1, Scheme::criterion);
     driver.rebuildNeighbors();
     scheme.initialise(driver);
     const double h =

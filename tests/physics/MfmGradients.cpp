@@ -56,8 +56,9 @@ void checkLinearFields(int cells, double n_ngb, const std::string& limiter) {
     for (int d = 0; d < Dim; ++d)
         box.length[d] = 1.0;
     const double h0 = Kernel::hForNeighbours(n_ngb, std::pow(cells, Dim));
-    HydroDriver<Dim> driver(box, particlesFromHost<Dim>(ics, scheme.fields(), h0), 0.1,
-                            Scheme::criterion);
+    HydroDriver<Dim> driver(box,
+                            particlesFromHost<Dim>(ics, scheme.fields(), scheme.ghostFields(), h0),
+                            0.1, Scheme::criterion);
     driver.rebuildNeighbors();
     scheme.initialise(driver);
 

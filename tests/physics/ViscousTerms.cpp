@@ -72,8 +72,9 @@ Rates evaluate(const io::ParticleData& ics, const io::RunConfig& config) {
     box.length[0] = box.length[1] = 1.0;
     box.periodic = true;
     const double h0 = Scheme::KernelType::hForNeighbours(config.hydro.neighbours, ics.size());
-    HydroDriver<Dim> driver(box, particlesFromHost<Dim>(ics, scheme.fields(), h0), 0.1,
-                            Scheme::criterion);
+    HydroDriver<Dim> driver(box,
+                            particlesFromHost<Dim>(ics, scheme.fields(), scheme.ghostFields(), h0),
+                            0.1, Scheme::criterion);
     driver.rebuildNeighbors();
     scheme.initialise(driver);
     auto& p = driver.particles();

@@ -10,11 +10,13 @@ namespace billow::test {
 //! How positions are laid out.
 enum class Layout { Random, Lattice };
 
-//! `n` particles in [0, L)^Dim with smoothing lengths in [h_min, h_max] (seeded, reproducible).
+//! `n` particles in [0, L)^Dim with smoothing lengths in [h_min, h_max] (seeded, reproducible),
+//! allocating `fields`, of which `ghost_fields` with ghost rows.
 template <int Dim>
 ParticleSet<Dim> makeParticles(Index n, double L, double h_min, double h_max, Layout layout,
-                               unsigned seed) {
-    ParticleSet<Dim> p(n);
+                               unsigned seed, FieldMask fields = kCoreFields,
+                               FieldMask ghost_fields = kAllFields) {
+    ParticleSet<Dim> p(n, fields, ghost_fields);
     auto x = Kokkos::create_mirror_view(p.x);
     auto h = Kokkos::create_mirror_view(p.h);
     auto id = Kokkos::create_mirror_view(p.id);

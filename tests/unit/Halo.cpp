@@ -4,9 +4,19 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <string>
+
 namespace {
 
 using namespace billow;
+
+// view(i) = 1 + i for the first n rows (a device lambda may not sit in a TEST body for nvcc).
+void fillOnePlusIndex(const ScalarView<>& view, Index n) {
+    Kokkos::parallel_for(
+        "billow::test::fillOnePlusIndex", Kokkos::RangePolicy<ExecSpace>(0, n),
+        KOKKOS_LAMBDA(const Index i) { view(i) = 1.0 + i; });
+}
 
 TEST(Halo, GhostsAreShiftedCopiesWithinTheWidth) {
     auto p = test::makeParticles<2>(500, 5.0, 0.1, 0.2, test::Layout::Random, 3);
@@ -40,6 +50,32 @@ TEST(Halo, GhostsAreShiftedCopiesWithinTheWidth) {
             outside = outside || x(k, d) < 0.0 || x(k, d) >= box.length[d];
         }
         EXPECT_TRUE(outside) << "ghost " << g << " lies inside the box";
+    }
+}
+
+TEST(Halo, OnlyGhostFieldsHaveGhostRows) {
+    // Density is read from neighbours, the acceleration is not: only the first gets ghost rows.
+    auto p = test::makeParticles<2>(400, 4.0, 0.1, 0.2, test::Layout::Random, 5,
+                                    Field::Density | Field::Acceleration, Field::Density);
+    EXPECT_TRUE(p.ghostFields().has(kCoreFields | Field::Density));
+    EXPECT_FALSE(p.ghostFields().has(Field::Acceleration));
+    fillOnePlusIndex(p.scalar(Field::Density), p.nLocal());
+    const Box<2> box{{{4.0, 4.0}}, true};
+    const auto plan = buildHaloPlan(p, box, 0.5);
+    ASSERT_GT(plan.n_ghost, 0);
+    updateGhosts(p, box, plan, kCoreFields | Field::Density);
+    ASSERT_GE(p.scalar(Field::Density).extent(0), static_cast<std::size_t>(p.nTotal()));
+    EXPECT_EQ(p.vector(Field::Acceleration).extent(0), static_cast<std::size_t>(p.nLocal()));
+    const auto rho_host =
+        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.scalar(Field::Density));
+    const auto source = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.source);
+    for (Index g = 0; g < plan.n_ghost; ++g)
+        EXPECT_EQ(rho_host(p.nLocal() + g), 1.0 + source(g)) << "ghost " << g;
+    try {
+        updateGhosts(p, box, plan, FieldMask(Field::Acceleration));
+        ADD_FAILURE() << "a ghost update of a field without ghost rows did not throw";
+    } catch (const std::logic_error& e) {
+        EXPECT_NE(std::string(e.what()).find("Acceleration"), std::string::npos) << e.what();
     }
 }
 

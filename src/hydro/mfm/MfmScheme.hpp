@@ -78,6 +78,11 @@ public:
                Field::ClosingImpulse | Field::ClosingEnergy | Field::OpeningImpulse |
                Field::OpeningEnergy;
     }
+    //! Fields the passes read from neighbours, which alone need ghost rows. The volume pass
+    //! reads positions and h only, which every ghost has.
+    static constexpr FieldMask ghostFields() {
+        return kGradientGhosts | kLimiterGhosts | kFluxGhosts | kReactionGhosts | kWakeUpGhosts;
+    }
 
     //! e = u + v^2 / 2 from the initial u, then the first volumes and primitives.
     void initialise(HydroDriver<dim>& driver) {
@@ -163,8 +168,7 @@ public:
         pass.grad_P = p.vector(Field::PressureGradient);
         pass.grad_v = p.tensor(Field::VelocityGradient);
         pass.div = p.scalar(Field::VelocityDivergence);
-        driver.pass("billow::Mfm::gradients", FieldBit::Velocity | Field::Density | Field::Pressure,
-                    pass, rows);
+        driver.pass("billow::Mfm::gradients", kGradientGhosts, pass, rows);
     }
 
     //! The slope limiter of `mfm.limiter` on the gradients of `rows` (eq. 2.22-2.26).
@@ -180,10 +184,7 @@ public:
         pass.grad_rho = p.vector(Field::DensityGradient);
         pass.grad_P = p.vector(Field::PressureGradient);
         pass.grad_v = p.tensor(Field::VelocityGradient);
-        driver.pass("billow::Mfm::limiter",
-                    FieldBit::SmoothingLength | FieldBit::Velocity | Field::Density |
-                        Field::Pressure,
-                    pass, rows);
+        driver.pass("billow::Mfm::limiter", kLimiterGhosts, pass, rows);
     }
 
     //! Riemann fluxes through every face of `rows` (eq. 1.86) and their step limits; tags
@@ -215,9 +216,7 @@ public:
         pass.evaluated_step = p.integer(Field::EvaluatedStep);
         if constexpr (Viscosity)
             pass.dt_diffusion = p.scalar(Field::DiffusionTimeStep);
-        driver.pass("billow::Mfm::flux",
-                    kFaceGhosts | Field::SoundSpeed | Field::StepBegin | Field::StepEnd, pass,
-                    rows);
+        driver.pass("billow::Mfm::flux", kFluxGhosts, pass, rows);
     }
 
     //! The partners' side of the last flux evaluation (kernels/mfm/Reaction.hpp): impulses for
@@ -252,8 +251,7 @@ public:
         pass.closing_E = p.scalar(Field::ClosingEnergy);
         pass.opening_p = p.vector(Field::OpeningImpulse);
         pass.opening_E = p.scalar(Field::OpeningEnergy);
-        driver.pass("billow::Mfm::reactions",
-                    kFaceGhosts | Field::EvaluatedAt | Field::EvaluatedStep | Field::StepEnd, pass);
+        driver.pass("billow::Mfm::reactions", kReactionGhosts, pass);
         if (closing)
             addImpulses(driver, Field::ClosingImpulse, Field::ClosingEnergy, -1);
     }
@@ -350,6 +348,14 @@ private:
         FieldBit::Mass | FieldBit::Id | FieldBit::SmoothingLength | FieldBit::Velocity |
         Field::Density | Field::Pressure | Field::DensityGradient | Field::PressureGradient |
         Field::GradientMatrix | Field::VelocityGradient;
+    static constexpr FieldMask kGradientGhosts =
+        FieldBit::Velocity | Field::Density | Field::Pressure;
+    static constexpr FieldMask kLimiterGhosts =
+        FieldBit::SmoothingLength | FieldBit::Velocity | Field::Density | Field::Pressure;
+    static constexpr FieldMask kFluxGhosts =
+        kFaceGhosts | Field::SoundSpeed | Field::StepBegin | Field::StepEnd;
+    static constexpr FieldMask kReactionGhosts =
+        kFaceGhosts | Field::EvaluatedAt | Field::EvaluatedStep | Field::StepEnd;
 
     kernels::MfmParams _params;
     int _max_iterations;

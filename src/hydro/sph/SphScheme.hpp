@@ -84,6 +84,10 @@ public:
             f = f | Field::VelocityGradient | Field::DiffusionTimeStep;
         return f;
     }
+    //! Fields the passes read from neighbours, which alone need ghost rows.
+    static constexpr FieldMask ghostFields() {
+        return kDensityGhosts | kForceGhosts | kWakeUpGhosts;
+    }
 
     //! Sets the switches' initial values, and the entropic function from u once rho is known.
     void initialise(HydroDriver<dim>& driver) {
@@ -141,12 +145,8 @@ public:
                 pass.alpha_c = p.scalar(Field::ConductivityAlpha);
             return pass;
         };
-        FieldMask ghosts =
-            FieldBit::Mass | FieldBit::Velocity | Field::PreviousDivergence | Field::SoundSpeed;
-        if constexpr (Conduction)
-            ghosts = ghosts | Field::InternalEnergy;
-        solveSmoothingLengths(driver, rows, make_pass, ghosts, _max_iterations, _params.neighbours,
-                              "billow::Sph::density");
+        solveSmoothingLengths(driver, rows, make_pass, kDensityGhosts, _max_iterations,
+                              _params.neighbours, "billow::Sph::density");
     }
 
     //! P, c and u of `rows` from the thermal variable and rho.
@@ -209,15 +209,7 @@ public:
         pass.rate = p.scalar(Field::ThermalRate);
         pass.signal = p.scalar(Field::SignalVelocity);
         pass.dt_limit = p.scalar(Field::TimeStepLimit);
-        FieldMask ghosts = FieldBit::Mass | FieldBit::SmoothingLength | FieldBit::Velocity |
-                           Field::Density | Field::Pressure | Field::Omega | Field::SoundSpeed |
-                           Field::ViscosityAlpha | Field::BalsaraSwitch | Field::StepBegin |
-                           Field::StepEnd;
-        if constexpr (Conduction)
-            ghosts = ghosts | Field::InternalEnergy | Field::ConductivityAlpha;
-        if constexpr (Viscosity)
-            ghosts = ghosts | Field::VelocityGradient;
-        driver.pass("billow::Sph::force", ghosts, pass, rows);
+        driver.pass("billow::Sph::force", kForceGhosts, pass, rows);
     }
 
     //! Wakes inactive particles (`rows`) next to active ones with much faster signals or much
@@ -247,6 +239,20 @@ public:
     void restoreState(const std::vector<long long>&) {}
 
 private:
+    // Fields the density pass reads from neighbours (its velocity gradients for div v and the
+    // switches, the conductivity's u).
+    static constexpr FieldMask kDensityGhosts =
+        FieldBit::Mass | FieldBit::Velocity | Field::PreviousDivergence | Field::SoundSpeed |
+        (Conduction ? FieldMask(Field::InternalEnergy) : FieldMask());
+    // Fields the force pass reads from neighbours; the physical viscosity's gradient pass reads
+    // m and v only.
+    static constexpr FieldMask kForceGhosts =
+        FieldBit::Mass | FieldBit::SmoothingLength | FieldBit::Velocity | Field::Density |
+        Field::Pressure | Field::Omega | Field::SoundSpeed | Field::ViscosityAlpha |
+        Field::BalsaraSwitch | Field::StepBegin | Field::StepEnd |
+        (Conduction ? Field::InternalEnergy | Field::ConductivityAlpha : FieldMask()) |
+        (Viscosity ? FieldMask(Field::VelocityGradient) : FieldMask());
+
     kernels::SphParams _params;
     int _max_iterations;
 };
