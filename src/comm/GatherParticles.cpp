@@ -59,6 +59,20 @@ std::vector<double> rowsOf(const std::vector<char>& bytes) {
     return rows;
 }
 
+// `like`'s metadata and dataset names, without its particles (a copy of `like` would hold
+// a whole second set while the caller fills this one).
+io::ParticleData emptyLike(const io::ParticleData& like) {
+    io::ParticleData out;
+    out.dimension = like.dimension;
+    out.box = like.box;
+    out.time = like.time;
+    out.offset = like.offset;
+    out.total = like.total;
+    for (const auto& e : like.extra)
+        out.extra.push_back({e.name, e.columns, {}});
+    return out;
+}
+
 // The particles in `rows` (as packRow writes them), sorted by ID, with `like`'s metadata and
 // dataset names. Takes the rows by value, so that a caller done with them moves them in and
 // a snapshot's staging holds one packed copy, not two.
@@ -71,7 +85,7 @@ io::ParticleData unpackSorted(std::vector<double> rows, const io::ParticleData& 
         return idOfRow(&rows[per * a]) < idOfRow(&rows[per * b]);
     });
 
-    io::ParticleData out = like;
+    io::ParticleData out = emptyLike(like);
     out.coordinates.assign(3 * n, 0.0);
     out.velocities.assign(3 * n, 0.0);
     out.masses.resize(n);
@@ -153,15 +167,56 @@ std::vector<double> sendRows(std::vector<double> rows, std::size_t per,
     return rowsOf(comm.exchange(send, counts, recv_counts));
 }
 
+// values := values in `order`, `columns` values per row; one column's copy at a time.
+template <class T>
+void permuteRows(std::vector<T>& values, std::size_t columns,
+                 const std::vector<std::size_t>& order) {
+    if (values.empty())
+        return;
+    std::vector<T> out(values.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+        for (std::size_t c = 0; c < columns; ++c)
+            out[columns * k + c] = values[columns * order[k] + c];
+    values.swap(out);
+}
+
+// `p` sorted by ID in place (the stable order unpackSorted gives), holding one extra dataset
+// at a time instead of packed rows and a second set.
+io::ParticleData sortedById(io::ParticleData p) {
+    std::vector<std::size_t> order(p.size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return p.ids[a] < p.ids[b]; });
+    if (p.smoothing_length.empty())
+        p.smoothing_length.assign(p.size(), 0.0); // as packRow and unpackSorted leave it
+    permuteRows(p.coordinates, 3, order);
+    permuteRows(p.velocities, 3, order);
+    permuteRows(p.masses, 1, order);
+    permuteRows(p.internal_energy, 1, order);
+    permuteRows(p.smoothing_length, 1, order);
+    permuteRows(p.ids, 1, order);
+    for (auto& e : p.extra)
+        permuteRows(e.data, static_cast<std::size_t>(e.columns), order);
+    return p;
+}
+
 } // namespace
 
-io::ParticleData orderById(const io::ParticleData& local, const Communicator& comm) {
-    const IdRanges ranges(local.ids, comm);
-    std::vector<int> dest(local.size());
-    for (std::size_t i = 0; i < local.size(); ++i)
-        dest[i] = ranges.rankOf(local.ids[i]);
-    io::ParticleData block =
-        unpackSorted(sendRows(packRows(local), doublesPerParticle(local), dest, comm), local);
+io::ParticleData orderById(io::ParticleData local, const Communicator& comm) {
+    io::ParticleData block;
+    if (comm.size() == 1) {
+        block = sortedById(std::move(local));
+    } else {
+        const IdRanges ranges(local.ids, comm);
+        std::vector<int> dest(local.size());
+        for (std::size_t i = 0; i < local.size(); ++i)
+            dest[i] = ranges.rankOf(local.ids[i]);
+        std::vector<double> rows = packRows(local);
+        const std::size_t per = doublesPerParticle(local);
+        const io::ParticleData like = emptyLike(local);
+        local = io::ParticleData(); // freed before the exchange
+        block = unpackSorted(sendRows(std::move(rows), per, dest, comm), like);
+    }
     const auto counts = comm.allGather(static_cast<long long>(block.size()));
     block.offset = 0;
     block.total = 0;

@@ -16,8 +16,10 @@ namespace billow {
 //! holds the IDs in the r-th of R equal ranges of [min ID, max ID], sorted, so the blocks in
 //! rank order are the whole set sorted by ID. Sets `offset` (the block's first row in that
 //! order) and `total`. A snapshot written from these blocks is the same file on any rank
-//! count. The ranges balance the blocks when IDs are dense, as billow's are.
-io::ParticleData orderById(const io::ParticleData& local, const Communicator& comm);
+//! count. The ranges balance the blocks when IDs are dense, as billow's are. Takes `local` by
+//! value: a caller that moves it in (a snapshot's staging) holds one host copy of the
+//! particles, not three.
+io::ParticleData orderById(io::ParticleData local, const Communicator& comm);
 
 //! The union of every rank's `local` particles on rank 0, sorted by ID (the analysis of a
 //! snapshot needs it whole). Other ranks get an empty set with the same metadata (dimension,
