@@ -183,7 +183,11 @@ void Simulation<Scheme>::writeSnapshot(double t, const std::string& name) {
     // The KHI diagnostics of every regular snapshot (not of a failure's last state) need all
     // particles, on rank 0.
     if (_khi && name.empty()) {
-        const io::ParticleData all = gatherParticles(block, _driver.comm());
+        // On one rank the block is the whole set in ID order already: no second copy.
+        const bool one_rank = _driver.comm().size() == 1;
+        const io::ParticleData gathered =
+            one_rank ? io::ParticleData() : gatherParticles(block, _driver.comm());
+        const io::ParticleData& all = one_rank ? block : gathered;
         if (_driver.comm().root()) {
             _khi->add(all, path.string());
             _khi->write(_config.output.directory);
