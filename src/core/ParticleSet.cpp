@@ -95,16 +95,15 @@ void ParticleSet<Dim>::resetLocal(Index n_local) {
 
 template <int Dim>
 void ParticleSet<Dim>::requireGhostRows(FieldMask fields) const {
-    if (_ghost_fields.has(fields))
-        return;
-    for (int k = 0; k < kFieldCount; ++k) {
+    // The core fields always have ghost rows, so a missing one is an optional field.
+    for (int k = 0; k < kFieldCount && !_ghost_fields.has(fields); ++k) {
         const auto f = static_cast<Field>(k);
         if (fields.has(f) && !_ghost_fields.has(f))
             throw std::logic_error(std::string("billow: ghosts of ") + nameOf(f) +
-                                   " were asked for, but the scheme gives that field no ghost "
-                                   "rows (its ghostFields())");
+                                   (has(f) ? " were asked for, but the scheme gives that field "
+                                             "no ghost rows (its ghostFields())"
+                                           : " were asked for, but the field is not allocated"));
     }
-    throw std::logic_error("billow: ghosts of a field that is not allocated were asked for");
 }
 
 template <int Dim>

@@ -11,6 +11,17 @@ namespace {
 
 using namespace billow;
 
+// The message of the std::logic_error that `call` throws; empty if it throws none.
+template <class Call>
+std::string logicErrorOf(const Call& call) {
+    try {
+        call();
+    } catch (const std::logic_error& e) {
+        return e.what();
+    }
+    return "";
+}
+
 // view(i) = 1 + i for the first n rows (a device lambda may not sit in a TEST body for nvcc).
 void fillOnePlusIndex(const ScalarView<>& view, Index n) {
     Kokkos::parallel_for(
@@ -71,12 +82,13 @@ TEST(Halo, OnlyGhostFieldsHaveGhostRows) {
     const auto source = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.source);
     for (Index g = 0; g < plan.n_ghost; ++g)
         EXPECT_EQ(rho_host(p.nLocal() + g), 1.0 + source(g)) << "ghost " << g;
-    try {
-        updateGhosts(p, box, plan, FieldMask(Field::Acceleration));
-        ADD_FAILURE() << "a ghost update of a field without ghost rows did not throw";
-    } catch (const std::logic_error& e) {
-        EXPECT_NE(std::string(e.what()).find("Acceleration"), std::string::npos) << e.what();
-    }
+    const std::string unghosted =
+        logicErrorOf([&] { updateGhosts(p, box, plan, Field::Acceleration); });
+    EXPECT_NE(unghosted.find("Acceleration"), std::string::npos) << unghosted;
+    EXPECT_NE(unghosted.find("no ghost rows"), std::string::npos) << unghosted;
+    const std::string missing = logicErrorOf([&] { updateGhosts(p, box, plan, Field::Pressure); });
+    EXPECT_NE(missing.find("Pressure"), std::string::npos) << missing;
+    EXPECT_NE(missing.find("not allocated"), std::string::npos) << missing;
 }
 
 TEST(Halo, OpenBoxHasNoGhosts) {
