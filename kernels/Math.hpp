@@ -12,6 +12,7 @@ using Kokkos::abs;
 using Kokkos::cbrt;
 using Kokkos::exp;
 using Kokkos::floor;
+using Kokkos::nearbyint;
 using Kokkos::pow;
 using Kokkos::sqrt;
 #else
@@ -19,6 +20,7 @@ using Kokkos::Experimental::cbrt;
 using Kokkos::Experimental::exp;
 using Kokkos::Experimental::fabs;
 using Kokkos::Experimental::floor;
+using Kokkos::Experimental::nearbyint;
 using Kokkos::Experimental::pow;
 using Kokkos::Experimental::sqrt;
 //! |x| for doubles.

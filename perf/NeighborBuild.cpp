@@ -42,13 +42,15 @@ struct Scene {
         Kokkos::deep_copy(particles.h, h);
         const Box<3> box{{{double(side), double(side), double(side)}}, true};
         const double width = 2.0 * h0;
-        const auto plan = buildHaloPlan(particles, box, width);
+        // As the driver does in a box this long: nearest images along every dimension, so the
+        // plan has no ghosts and the grid wraps.
+        const unsigned wrap = 7u;
+        const auto plan = buildHaloPlan(particles, box, width, wrap);
         updateGhosts(particles, box, plan, FieldBit::Position | FieldBit::SmoothingLength);
         radius = ScalarView<>("radius", particles.nTotal());
         Kokkos::deep_copy(radius, width);
-        kernels::Vec<3> lo{{-width, -width, -width}},
-            hi{{side + width, side + width, side + width}};
-        grid = CellGrid<3>::make(lo, hi, width, 4L * particles.nTotal());
+        kernels::Vec<3> lo{{0.0, 0.0, 0.0}}, hi{{double(side), double(side), double(side)}};
+        grid = CellGrid<3>::make(lo, hi, width, 4L * particles.nTotal(), 2, wrap);
         n_local = n;
     }
 };

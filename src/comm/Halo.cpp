@@ -38,15 +38,19 @@ DomainBox<Dim> domainBox(const Decomposition<Dim>& domains, int r, const Box<Dim
 // x + s L lies within `width` of `target` along d; returns the number of images, the product.
 // With `target_images` the target's own periodic images count too: a rebuild without
 // migration wraps locals into the box, so a local may sit one box length from its domain.
+// Along a dimension of `nearest` (bit d) the neighbour search takes the nearest image itself:
+// one unshifted copy stands for every image that is near.
 template <int Dim>
 KOKKOS_INLINE_FUNCTION int imageChoices(const VectorView<Dim>& x, Index i, const Box<Dim>& box,
                                         const DomainBox<Dim>& target, double width,
-                                        bool target_images, int choices[Dim][3], int count[Dim]) {
+                                        bool target_images, unsigned nearest, int choices[Dim][3],
+                                        int count[Dim]) {
     int total = 1;
     for (int d = 0; d < Dim; ++d) {
         count[d] = 0;
         const int shifts = box.periodic ? 3 : 1;
         const int t_max = target_images ? 1 : 0;
+        const bool unshifted = (nearest >> d & 1u) != 0;
         for (int k = 0; k < shifts; ++k) {
             const int s = k == 2 ? -1 : k;
             const double xs = x(i, d) + s * box.length[d];
@@ -54,8 +58,8 @@ KOKKOS_INLINE_FUNCTION int imageChoices(const VectorView<Dim>& x, Index i, const
             for (int t = -t_max; t <= t_max; ++t)
                 near = near || (xs >= target.lo[d] - width + t * box.length[d] &&
                                 xs < target.hi[d] + width + t * box.length[d]);
-            if (near)
-                choices[d][count[d]++] = s;
+            if (near && !(unshifted && count[d] > 0))
+                choices[d][count[d]++] = unshifted ? 0 : s;
         }
         total *= count[d];
     }
@@ -122,9 +126,9 @@ bool mayOverlap(const DomainBox<Dim>& from, const DomainBox<Dim>& to, const Box<
 
 // The copies of this rank's locals that rank `to` needs: (source, image) in index order.
 template <int Dim>
-std::pair<IndexView<>, IndexView<>> copiesFor(const ParticleSet<Dim>& particles,
-                                              const Box<Dim>& box, const DomainBox<Dim>& target,
-                                              double width, bool target_images, bool own) {
+std::pair<IndexView<>, IndexView<>>
+copiesFor(const ParticleSet<Dim>& particles, const Box<Dim>& box, const DomainBox<Dim>& target,
+          double width, bool target_images, unsigned nearest, bool own) {
     const Index n = particles.nLocal();
     const auto x = particles.x;
     IndexView<> start("billow::Halo::start", n + 1);
@@ -132,7 +136,7 @@ std::pair<IndexView<>, IndexView<>> copiesFor(const ParticleSet<Dim>& particles,
         "billow::Halo::count", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const Index i) {
             int choices[Dim][3], count[Dim];
             const int images =
-                imageChoices<Dim>(x, i, box, target, width, target_images, choices, count);
+                imageChoices<Dim>(x, i, box, target, width, target_images, nearest, choices, count);
             int copies = 0;
             for (int k = 0; k < images; ++k) {
                 bool identity = false;
@@ -147,7 +151,7 @@ std::pair<IndexView<>, IndexView<>> copiesFor(const ParticleSet<Dim>& particles,
         "billow::Halo::fill", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const Index i) {
             int choices[Dim][3], count[Dim];
             const int images =
-                imageChoices<Dim>(x, i, box, target, width, target_images, choices, count);
+                imageChoices<Dim>(x, i, box, target, width, target_images, nearest, choices, count);
             Index at = start(i);
             for (int k = 0; k < images; ++k) {
                 bool identity = false;
@@ -219,7 +223,8 @@ void exchangeGhostFields(ParticleSet<Dim>& particles, const Box<Dim>& box, const
 
 template <int Dim>
 HaloPlan<Dim> buildHaloPlan(const ParticleSet<Dim>& particles, const Box<Dim>& box, double width,
-                            const Decomposition<Dim>& domains, const Communicator& comm) {
+                            const Decomposition<Dim>& domains, const Communicator& comm,
+                            unsigned nearest_images) {
     if (box.periodic) {
         for (int d = 0; d < Dim; ++d) {
             if (width > box.length[d]) {
@@ -259,7 +264,8 @@ HaloPlan<Dim> buildHaloPlan(const ParticleSet<Dim>& particles, const Box<Dim>& b
         if ((r == me && !box.periodic) ||
             (!target_images && !Impl::mayOverlap(own, target, box, reach + drift)))
             continue;
-        parts[r] = Impl::copiesFor(particles, box, target, reach, target_images, r == me);
+        parts[r] = Impl::copiesFor(particles, box, target, reach, target_images,
+                                   box.periodic ? nearest_images : 0u, r == me);
         plan.send_counts[r] = parts[r].first.extent(0);
         total += plan.send_counts[r];
     }
@@ -387,11 +393,11 @@ void updateGhosts(ParticleSet<Dim>& particles, const Box<Dim>& box, const HaloPl
 }
 
 template HaloPlan<1> buildHaloPlan(const ParticleSet<1>&, const Box<1>&, double,
-                                   const Decomposition<1>&, const Communicator&);
+                                   const Decomposition<1>&, const Communicator&, unsigned);
 template HaloPlan<2> buildHaloPlan(const ParticleSet<2>&, const Box<2>&, double,
-                                   const Decomposition<2>&, const Communicator&);
+                                   const Decomposition<2>&, const Communicator&, unsigned);
 template HaloPlan<3> buildHaloPlan(const ParticleSet<3>&, const Box<3>&, double,
-                                   const Decomposition<3>&, const Communicator&);
+                                   const Decomposition<3>&, const Communicator&, unsigned);
 template void updateGhosts(ParticleSet<1>&, const Box<1>&, const HaloPlan<1>&, FieldMask);
 template void updateGhosts(ParticleSet<2>&, const Box<2>&, const HaloPlan<2>&, FieldMask);
 template void updateGhosts(ParticleSet<3>&, const Box<3>&, const HaloPlan<3>&, FieldMask);

@@ -2,8 +2,10 @@
 //!
 //! A ghost is a copy of a particle that some local particle may interact with: a periodic image
 //! of one of this rank's own particles, or (under MPI) a particle of another rank, possibly
-//! shifted by a box length too. The plan is built once per neighbour-list build, from the
-//! ranks' domains; passes call updateGhosts() with the fields they read and reuse it.
+//! shifted by a box length too. Along the dimensions where the neighbour search takes nearest
+//! images itself (a periodic box long enough: CellGrid's wrapping dimensions) no copy is
+//! shifted, and a rank's own particles need none. The plan is built once per neighbour-list build,
+//! from the ranks' domains; passes call updateGhosts() with the fields they read and reuse it.
 //! Ghosts are stored after the locals in the order of their source rank, then of the sender's
 //! local index and image, so the layout is deterministic. With one rank the copies stay on the
 //! device and nothing is communicated.
@@ -44,16 +46,23 @@ struct HaloSubset {
 //! Builds the plan for the local particles of `particles`: every image (periodic shifts by 0
 //! or +-1 box lengths per dimension) of a local that lies within `width` of a rank's domain
 //! (per dimension) is sent to that rank, except a particle's identity image to its own rank.
-//! Locals may lie outside their own domain (drift since the last migration): the width grows
-//! by the largest such distance. Requires width <= min L_d in a periodic box (checked).
+//! Along a dimension d of a periodic box with bit d of `nearest_images` set, the neighbour
+//! search takes nearest images itself (CellGrid's wrapping dimensions): there the images are
+//! not copies, and a particle any of whose images is near goes once, unshifted. So a single
+//! rank whose box wraps in every dimension has no ghosts. Locals may lie outside their own
+//! domain (drift since the last migration): the width grows by the largest such distance.
+//! Requires width <= min L_d in a periodic box (checked).
 template <int Dim>
 HaloPlan<Dim> buildHaloPlan(const ParticleSet<Dim>& particles, const Box<Dim>& box, double width,
-                            const Decomposition<Dim>& domains, const Communicator& comm);
+                            const Decomposition<Dim>& domains, const Communicator& comm,
+                            unsigned nearest_images = 0);
 
 //! The plan of a single rank (the whole box is its domain).
 template <int Dim>
-HaloPlan<Dim> buildHaloPlan(const ParticleSet<Dim>& particles, const Box<Dim>& box, double width) {
-    return buildHaloPlan(particles, box, width, Decomposition<Dim>(), Communicator::self());
+HaloPlan<Dim> buildHaloPlan(const ParticleSet<Dim>& particles, const Box<Dim>& box, double width,
+                            unsigned nearest_images = 0) {
+    return buildHaloPlan(particles, box, width, Decomposition<Dim>(), Communicator::self(),
+                         nearest_images);
 }
 
 //! Sizes the ghost region of `particles` for `plan` and copies `fields` from the sources;

@@ -1,8 +1,9 @@
 //! \brief Particle store: structure-of-arrays Views of local particles followed by ghosts.
 //!
 //! Indices [0, nLocal()) are the particles this rank owns; [nLocal(), nTotal()) are ghosts,
-//! copies of local particles (periodic images) or, under MPI, of other ranks' particles, filled
-//! by the halo step. Kernels read ghosts like any other particle and write only locals.
+//! copies of local particles (periodic images, where the box is too short for the search to
+//! take nearest images) or, under MPI, of other ranks' particles, filled by the halo step. Kernels
+//! read ghosts like any other particle and write only locals.
 //!
 //! Only the fields a scheme reads from neighbours have ghost rows (`ghostFields()`); the others
 //! (accelerations, kicks, step limits, ...) hold the locals alone, so a periodic halo or a

@@ -23,6 +23,11 @@ HydroDriver<Dim>::HydroDriver(const Box<Dim>& box, ParticleSet<Dim> particles, d
 
 namespace Impl {
 
+// The shortest periodic box, in search radii, whose neighbour search takes nearest images. A
+// pair within a support is under one radius apart, so beyond two radii its nearest image is
+// its only image within reach; the margin keeps that so while particles drift between builds.
+constexpr double kNearestImageBox = 2.5;
+
 template <int Dim>
 void wrapPositions(const VectorView<Dim>& x, Index n, const Box<Dim>& box) {
     Kokkos::parallel_for(
@@ -184,12 +189,18 @@ void HydroDriver<Dim>::rebuildNeighbors(bool reorder) {
     const double width = searchWidth();
 
     // Every rank uses the same grid (the box, or all particles' bounding box), so that list
-    // rows keyed by ID come out in the same order whatever the decomposition.
+    // rows keyed by ID come out in the same order whatever the decomposition. Along a periodic
+    // dimension at least kNearestImageBox search radii long, the grid wraps and pairs are
+    // nearest images (no ghost copies); a shorter one, where two images of a particle could
+    // lie within reach, keeps a halo of shifted copies one radius wide on either side.
+    unsigned wrap = 0;
     kernels::Vec<Dim> lo, hi;
     if (_box.periodic) {
         for (int d = 0; d < Dim; ++d) {
-            lo[d] = -width;
-            hi[d] = _box.length[d] + width;
+            const bool nearest = _box.length[d] >= Impl::kNearestImageBox * width;
+            wrap |= nearest ? 1u << d : 0u;
+            lo[d] = nearest ? 0.0 : -width;
+            hi[d] = _box.length[d] + (nearest ? 0.0 : width);
         }
     } else {
         lo = Impl::extremum<Dim>(_particles.x, n, false, _comm);
@@ -199,11 +210,11 @@ void HydroDriver<Dim>::rebuildNeighbors(bool reorder) {
     }
     // Cap cells near the particle count: more cells than particles only costs memory.
     const long max_cells = 4L * nGlobal() + 64;
-    const auto grid = CellGrid<Dim>::make(lo, hi, width, max_cells);
+    const auto grid = CellGrid<Dim>::make(lo, hi, width, max_cells, 2, wrap);
     if (reorder)
         _particles.permuteLocal(cellSort<Dim>(_particles.x, n, grid).sorted);
 
-    _halo = buildHaloPlan(_particles, _box, width, _domains, _comm);
+    _halo = buildHaloPlan(_particles, _box, width, _domains, _comm, wrap);
     billow::updateGhosts(_particles, _box, _halo,
                          FieldBit::Position | FieldBit::SmoothingLength | FieldBit::Id);
 

@@ -49,9 +49,10 @@ struct NeighborList {
     Kokkos::View<std::size_t*, Mem> offsets; //!< size n_query+1
     Kokkos::View<Index*, Mem> neighbors;     //!< neighbour indices, row by row
 
+    CellGrid<Dim> grid{}; //!< the grid of the build: where it wraps, pairs are nearest images
+
     // Bits: row i is bits [0, 64 (row_words(i+1) - row_words(i))) of words from row_words(i)
     // on; bit t is set when the t-th candidate of its stencil is a neighbour.
-    CellGrid<Dim> grid{};                      //!< the grid of the build
     Kokkos::View<Index*, Mem> cell_offsets;    //!< cell c: places [cell_offsets(c), (c+1))
     Kokkos::View<Index*, Mem> sorted;          //!< the particle at each place of the cell order
     Kokkos::View<int*, Mem> row_cell;          //!< cell of row i at the build
@@ -220,9 +221,10 @@ namespace Impl {
 //! cell `cell`, in list order; `inside` says whether it meets the criterion for i (at xi, radius
 //! R_i) given the cell-ordered copies `xs` (positions) and `rs` (radii). i itself is among
 //! the candidates (inside whenever R_i > 0). Candidates stream through memory, and the caller
-//! can count without a branch.
-template <int Dim, class XView, class RView, class IView, class Visit>
-KOKKOS_INLINE_FUNCTION void
+//! can count without a branch. With `Wraps` (a stencil around a wrapping edge: the rest need
+//! not pay the rounding) the separations are the nearest images'.
+template <bool Wraps, int Dim, class XView, class RView, class IView, class Visit>
+KOKKOS_FORCEINLINE_FUNCTION void
 forEachCandidate(const double* xi, const double R_i, const int cell, const XView& xs,
                  const RView& rs, const NeighborCriterion criterion, const CellGrid<Dim>& grid,
                  const IView& cell_offsets, const Visit& visit) {
@@ -234,7 +236,7 @@ forEachCandidate(const double* xi, const double R_i, const int cell, const XView
         for (Index k = cell_offsets(first); k < end; ++k) {
             double r2 = 0.0;
             for (int d = 0; d < Dim; ++d) {
-                const double dx = xi[d] - xs(k, d);
+                const double dx = Wraps ? grid.separation(xi[d] - xs(k, d), d) : xi[d] - xs(k, d);
                 r2 += dx * dx;
             }
             const double R = symmetric && rs(k) > R_i ? rs(k) : R_i;
@@ -322,17 +324,26 @@ buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space
             std::size_t w = row_words(i);
             std::uint64_t word = 0;
             int bit = 0;
-            Impl::forEachCandidate<Dim>(xi, radius(i), row_cell(i), xs, rs, criterion, grid,
-                                        cell_offsets, [&](const Index k, const bool inside) {
-                                            const bool listed = inside && sorted(k) != i;
-                                            word |= std::uint64_t(listed) << bit;
-                                            pairs += listed;
-                                            if (++bit == 64) {
-                                                words(w++) = word;
-                                                word = 0;
-                                                bit = 0;
-                                            }
-                                        });
+            const auto pack = [&](const Index k, const bool inside) {
+                const bool listed = inside && sorted(k) != i;
+                word |= std::uint64_t(listed) << bit;
+                pairs += listed;
+                if (++bit == 64) {
+                    words(w++) = word;
+                    word = 0;
+                    bit = 0;
+                }
+            };
+            int c[Dim];
+            for (int d = 0; d < Dim; ++d)
+                c[d] = grid.coord(xi[d], d);
+            // Nearest images only where the stencil wraps: the rounding doubled this pass.
+            if (grid.stencilWraps(c))
+                Impl::forEachCandidate<true, Dim>(xi, radius(i), row_cell(i), xs, rs, criterion,
+                                                  grid, cell_offsets, pack);
+            else
+                Impl::forEachCandidate<false, Dim>(xi, radius(i), row_cell(i), xs, rs, criterion,
+                                                   grid, cell_offsets, pack);
             if (bit > 0)
                 words(w) = word;
         },
@@ -343,6 +354,7 @@ buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space
     if (storage == NeighborStorage::Indices) {
         NeighborList<Dim, Space> indexed;
         indexed.n_query = n_query;
+        indexed.grid = grid; // the pair loops' nearest images
         std::tie(indexed.offsets, indexed.neighbors) = Impl::expandRows(list);
         // Counted from the decoded rows, not copied from the fill's count: the two must agree.
         indexed.n_pairs = indexed.neighbors.extent(0);

@@ -36,14 +36,15 @@ struct SelectedRows {
     KOKKOS_INLINE_FUNCTION Index operator()(const Index k) const { return rows(k); }
 };
 
-//! The geometry of the pair (i, j), i at xi.
+//! The geometry of the pair (i, j), i at xi: of j's nearest image along the dimensions where
+//! `grid` (the list's) wraps.
 template <int Dim, class XView>
-KOKKOS_FORCEINLINE_FUNCTION kernels::PairGeometry<Dim> pairGeometry(const double (&xi)[Dim],
-                                                                    const XView& x, const Index j) {
+KOKKOS_FORCEINLINE_FUNCTION kernels::PairGeometry<Dim>
+pairGeometry(const double (&xi)[Dim], const XView& x, const Index j, const CellGrid<Dim>& grid) {
     kernels::PairGeometry<Dim> pair;
     pair.r2 = 0.0;
     for (int d = 0; d < Dim; ++d) {
-        pair.dx[d] = xi[d] - x(j, d);
+        pair.dx[d] = grid.separation(xi[d] - x(j, d), d);
         pair.r2 += pair.dx[d] * pair.dx[d];
     }
     pair.r = math::sqrt(pair.r2);
@@ -73,16 +74,18 @@ struct HasInteract<Pass, std::void_t<decltype(&Pass::interact)>> : std::true_typ
 
 //! Adds the neighbours of row i (at xi) to `acc`, `HostLanes` at a time on the host where the
 //! pass has the lane form. A function of its own: nvcc's extended lambdas may not capture a
-//! variable first inside `if constexpr`.
+//! variable first inside `if constexpr`. Always inlined: GCC kept it out of line, and the
+//! accumulator behind its reference in memory, which made the density pass 2 x slower.
 template <int HostLanes, int Dim, class Pass, class Space, class XView>
-KOKKOS_INLINE_FUNCTION void accumulateRow(const NeighborList<Dim, Space>& list, const XView& x,
-                                          const Pass& pass, const Index i, const double (&xi)[Dim],
-                                          typename Pass::Accumulator& acc) {
+KOKKOS_FORCEINLINE_FUNCTION void
+accumulateRow(const NeighborList<Dim, Space>& list, const XView& x, const Pass& pass, const Index i,
+              const double (&xi)[Dim], typename Pass::Accumulator& acc) {
 #if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)
     constexpr int kLanes = 1;
 #else
     constexpr int kLanes = HostLanes;
 #endif
+    const CellGrid<Dim> grid = list.grid; // a local copy: its periods stay in registers
     // One lane computes the padding for nothing: a pass that has interact too takes it there.
     if constexpr (HasLanes<Pass>::value && (kLanes > 1 || !HasInteract<Pass>::value)) {
         // The terms of kLanes neighbours first, in a loop without branches that the compiler
@@ -94,15 +97,16 @@ KOKKOS_INLINE_FUNCTION void accumulateRow(const NeighborList<Dim, Space>& list, 
                 typename Pass::template Lanes<kLanes> terms;
                 for (int l = 0; l < lanes; ++l) {
                     const Index j = row[first + l];
-                    pass.pairTerms(acc, j, pairGeometry<Dim>(xi, x, j), terms, l);
+                    pass.pairTerms(acc, j, pairGeometry<Dim>(xi, x, j, grid), terms, l);
                 }
                 for (int l = 0; l < lanes; ++l)
                     Pass::addTerms(terms, l, acc);
             }
         });
     } else {
-        forEachListed(
-            list, i, [&](const Index j) { pass.interact(i, j, pairGeometry<Dim>(xi, x, j), acc); });
+        forEachListed(list, i, [&](const Index j) {
+            pass.interact(i, j, pairGeometry<Dim>(xi, x, j, grid), acc);
+        });
     }
 }
 

@@ -1,10 +1,14 @@
-//! \brief Counting sort by cell: every particle once, in its own cell, in index order.
+//! \brief Counting sort by cell: every particle once, in its own cell, in index order; the
+//! grid's stencil and nearest images where it wraps.
 #include "neighbors/CellSort.hpp"
 #include "support/RandomParticles.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
 
 namespace {
 
@@ -82,6 +86,68 @@ TEST(CellGrid, ReachCoversTheSearchRadius) {
             EXPECT_LE(g.reach[d], per_radius) << "d " << d;
         }
     }
+}
+
+// Visits of each cell by the stencil of cell `c` in a 2D grid that wraps along x and/or y.
+std::vector<int> stencilVisits(const CellGrid<2>& g, const int* c) {
+    std::vector<int> visits(g.count(), 0);
+    StencilRows<2> rows(g, c);
+    do {
+        const int first = rows.firstCell(g);
+        for (int k = first; k < first + rows.rowCells(); ++k)
+            ++visits[k];
+    } while (rows.next());
+    return visits;
+}
+
+TEST(StencilRows, WrapsVisitingEachCellWithinReachOnce) {
+    // n cells of unit width, reach 1 or 2: narrower grids than the stencil (n < 2 reach + 1)
+    // take the whole dimension; wider ones wrap the stencil around the edges.
+    for (const int n : {1, 2, 3, 4, 5, 6, 9})
+        for (const double radius : {1.0, 2.0})
+            for (const unsigned wrap : {1u, 2u, 3u}) {
+                kernels::Vec<2> lo{{0.0, 0.0}}, hi{{double(n), double(n)}};
+                const auto g = CellGrid<2>::make(lo, hi, radius, 1 << 20, int(radius), wrap);
+                ASSERT_EQ(g.n[0], n);
+                const int reach = g.reach[0];
+                for (int cx = 0; cx < n; ++cx)
+                    for (int cy = 0; cy < n; ++cy) {
+                        const int c[2] = {cx, cy};
+                        const auto visits = stencilVisits(g, c);
+                        for (int x = 0; x < n; ++x)
+                            for (int y = 0; y < n; ++y) {
+                                // Distance in cells, around the edges where d wraps.
+                                auto apart = [&](int a, int b, int d) {
+                                    const int plain = a > b ? a - b : b - a;
+                                    const bool wraps = (wrap >> d & 1u) != 0;
+                                    return wraps && n - plain < plain ? n - plain : plain;
+                                };
+                                const bool within =
+                                    apart(x, cx, 0) <= reach && apart(y, cy, 1) <= reach;
+                                EXPECT_EQ(visits[g.linear(std::array<int, 2>{x, y}.data())],
+                                          within ? 1 : 0)
+                                    << "n " << n << ", reach " << reach << ", wrap " << wrap
+                                    << ", stencil of (" << cx << ", " << cy << "), cell (" << x
+                                    << ", " << y << ")";
+                            }
+                    }
+            }
+}
+
+TEST(CellGrid, SeparationIsTheNearestImageWhereTheGridWraps) {
+    kernels::Vec<2> lo{{0.0, 0.0}}, hi{{4.0, 8.0}};
+    const auto g = CellGrid<2>::make(lo, hi, 1.0, 100, 2, 1u); // x wraps, y does not
+    EXPECT_EQ(g.period[0], 4.0);
+    EXPECT_EQ(g.period[1], 0.0);
+    EXPECT_EQ(g.separation(3.5, 0), -0.5);
+    EXPECT_EQ(g.separation(-3.5, 0), 0.5);
+    EXPECT_EQ(g.separation(1.5, 0), 1.5);
+    EXPECT_EQ(g.separation(-1.5, 0), -1.5);
+    EXPECT_EQ(g.separation(9.0, 0), 1.0); // any distance: drift never breaks it
+    // Along a dimension that does not wrap the separation is unchanged, to the bit.
+    for (const double dx : {7.5, -7.5, 1e-300, -1e-300, 1e300, 0.0})
+        EXPECT_EQ(g.separation(dx, 1), dx);
+    EXPECT_TRUE(std::isnan(g.separation(std::nan(""), 1)));
 }
 
 } // namespace

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -89,6 +90,28 @@ TEST(Halo, OnlyGhostFieldsHaveGhostRows) {
     const std::string missing = logicErrorOf([&] { updateGhosts(p, box, plan, Field::Pressure); });
     EXPECT_NE(missing.find("Pressure"), std::string::npos) << missing;
     EXPECT_NE(missing.find("not allocated"), std::string::npos) << missing;
+}
+
+TEST(Halo, NearestImageDimensionsHaveNoShiftedCopies) {
+    auto p = test::makeParticles<2>(500, 5.0, 0.1, 0.2, test::Layout::Random, 3);
+    const Box<2> box{{{5.0, 5.0}}, true};
+    const double width = 0.6;
+    // The neighbour search takes nearest images along both dimensions: one rank needs no ghost.
+    EXPECT_EQ(buildHaloPlan(p, box, width, 3u).n_ghost, 0);
+    // Along x only: the ghosts are the images shifted along y, each once.
+    const auto plan = buildHaloPlan(p, box, width, 1u);
+    updateGhosts(p, box, plan, FieldBit::Position);
+    const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.x);
+    const auto source = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.source);
+    long expected = 0;
+    for (Index i = 0; i < p.nLocal(); ++i)
+        expected += (x(i, 1) < width) + (x(i, 1) >= box.length[1] - width);
+    ASSERT_EQ(plan.n_ghost, expected);
+    for (Index g = 0; g < plan.n_ghost; ++g) {
+        const Index k = p.nLocal() + g, s = source(g);
+        EXPECT_EQ(x(k, 0), x(s, 0)) << "ghost " << g << " is shifted along x";
+        EXPECT_NEAR(std::abs(x(k, 1) - x(s, 1)), box.length[1], 1e-12) << "ghost " << g;
+    }
 }
 
 TEST(Halo, OpenBoxHasNoGhosts) {

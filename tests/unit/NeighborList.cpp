@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <string>
 #include <tuple>
 #include <type_traits>
 #include <utility>
@@ -30,12 +31,14 @@ constexpr int kIdentityImage(int dim) {
     return dim == 1 ? 1 : (dim == 2 ? 4 : 13);
 }
 
+// The pairs billow lists, as (i, source of j, image of j). Along the dimensions of `wrap` the
+// grid wraps and the halo has no copies: there a pair's image is the nearest one.
 template <int Dim, class Space>
 std::vector<Pair> billowPairs(ParticleSet<Dim>& p, const Box<Dim>& box, const Scenario& s,
                               NeighborStorage storage, NeighborList<Dim, Space>* out = nullptr,
-                              ScalarView<>* radius_out = nullptr) {
+                              ScalarView<>* radius_out = nullptr, unsigned wrap = 0) {
     const double width = 2.0 * s.h_max;
-    const auto plan = buildHaloPlan(p, box, width);
+    const auto plan = buildHaloPlan(p, box, width, wrap);
     updateGhosts(p, box, plan, FieldBit::Position | FieldBit::SmoothingLength);
     const Index total = p.nTotal();
     ScalarView<> radius("radius", total);
@@ -45,10 +48,11 @@ std::vector<Pair> billowPairs(ParticleSet<Dim>& p, const Box<Dim>& box, const Sc
         KOKKOS_LAMBDA(const Index i) { radius(i) = 2.0 * h(i); });
     kernels::Vec<Dim> lo, hi;
     for (int d = 0; d < Dim; ++d) {
-        lo[d] = -width;
-        hi[d] = s.L + width;
+        const bool wraps = (wrap >> d & 1u) != 0;
+        lo[d] = wraps ? 0.0 : -width;
+        hi[d] = s.L + (wraps ? 0.0 : width);
     }
-    const auto grid = CellGrid<Dim>::make(lo, hi, width, 1 << 22);
+    const auto grid = CellGrid<Dim>::make(lo, hi, width, 1 << 22, 2, wrap);
     auto list = buildNeighborList<Dim, Space>(p.x, radius, p.nLocal(), total, grid, s.criterion, {},
                                               storage);
     const ListedRows rows = listedRows(list);
@@ -56,14 +60,19 @@ std::vector<Pair> billowPairs(ParticleSet<Dim>& p, const Box<Dim>& box, const Sc
     const auto& nbrs = rows.neighbors;
     const auto source = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.source);
     const auto image = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.image);
+    const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.x);
     std::vector<Pair> pairs;
     for (Index i = 0; i < p.nLocal(); ++i)
         for (std::size_t k = offsets[i]; k < offsets[i + 1]; ++k) {
             const Index j = nbrs[k];
-            if (j < p.nLocal())
-                pairs.emplace_back(i, j, kIdentityImage(Dim));
-            else
-                pairs.emplace_back(i, source(j - p.nLocal()), image(j - p.nLocal()));
+            const bool local = j < p.nLocal();
+            int code = local ? kIdentityImage(Dim) : image(j - p.nLocal());
+            for (int d = 0, stride = 1; d < Dim; ++d, stride *= 3) {
+                const double dx = x(i, d) - x(j, d);
+                if ((wrap >> d & 1u) != 0) // the nearest image's shift of j: +-1 past L/2
+                    code += (dx > 0.5 * s.L ? 1 : (dx < -0.5 * s.L ? -1 : 0)) * stride;
+            }
+            pairs.emplace_back(i, local ? j : source(j - p.nLocal()), code);
         }
     std::sort(pairs.begin(), pairs.end());
     if (out)
@@ -115,6 +124,14 @@ std::vector<Pair> brutePairs(const ParticleSet<Dim>& p, const Scenario& s,
     return pairs;
 }
 
+// Every pair in `differ` is within round-off of its support radius.
+void expectOnlyBorderline(const std::vector<Pair>& differ, const std::vector<Pair>& borderline) {
+    for (const auto& pair : differ)
+        EXPECT_TRUE(std::binary_search(borderline.begin(), borderline.end(), pair))
+            << "pair (" << std::get<0>(pair) << ", " << std::get<1>(pair) << ", image "
+            << std::get<2>(pair) << ") differs and is not within round-off of the support radius";
+}
+
 template <int Dim>
 void checkAgainstBruteForce(const Scenario& s) {
     auto p = test::makeParticles<Dim>(s.n, s.L, s.h_min, s.h_max, s.layout, 42 + Dim);
@@ -125,22 +142,31 @@ void checkAgainstBruteForce(const Scenario& s) {
     std::vector<Pair> borderline;
     const auto expected = brutePairs<Dim>(p, s, borderline);
     ASSERT_GT(expected.size(), static_cast<std::size_t>(s.n)); // a meaningful test has pairs
-    for (const auto storage : {NeighborStorage::Indices, NeighborStorage::Bits}) {
-        SCOPED_TRACE(storage == NeighborStorage::Bits ? "bits" : "indices");
-        const auto found = billowPairs<Dim, ExecSpace>(p, box, s, storage);
-        std::vector<Pair> differ;
-        std::set_symmetric_difference(found.begin(), found.end(), expected.begin(), expected.end(),
-                                      std::back_inserter(differ));
-        if (std::is_same_v<MemSpace, Kokkos::HostSpace>) {
-            // Host back ends run the brute force's own arithmetic: the sets match exactly.
-            EXPECT_TRUE(differ.empty()) << differ.size() << " pairs differ";
-        } else {
-            for (const auto& pair : differ)
-                EXPECT_TRUE(std::binary_search(borderline.begin(), borderline.end(), pair))
-                    << "pair (" << std::get<0>(pair) << ", " << std::get<1>(pair)
-                    << ") differs and is not within round-off of the support radius";
-        }
+    // Copies in every dimension; in a periodic box long enough, nearest images in every
+    // dimension (the driver's choice there) and in all but the last (a thin box's choice).
+    std::vector<unsigned> wraps{0u};
+    if (s.periodic && s.L >= 2.5 * 2.0 * s.h_max) {
+        wraps.push_back((1u << Dim) - 1);
+        if (Dim > 1)
+            wraps.push_back((1u << (Dim - 1)) - 1);
     }
+    for (const unsigned wrap : wraps)
+        for (const auto storage : {NeighborStorage::Indices, NeighborStorage::Bits}) {
+            SCOPED_TRACE(storage == NeighborStorage::Bits ? "bits" : "indices");
+            SCOPED_TRACE("dimensions that wrap: " + std::to_string(wrap));
+            const auto found =
+                billowPairs<Dim, ExecSpace>(p, box, s, storage, nullptr, nullptr, wrap);
+            std::vector<Pair> differ;
+            std::set_symmetric_difference(found.begin(), found.end(), expected.begin(),
+                                          expected.end(), std::back_inserter(differ));
+            // Host back ends run the brute force's own arithmetic with copies: the sets match
+            // exactly. A nearest image's separation, (x_i - x_j) - L, may round otherwise than
+            // a copy's, x_i - (x_j + L), and a device may fuse multiply-adds.
+            if (std::is_same_v<MemSpace, Kokkos::HostSpace> && wrap == 0)
+                EXPECT_TRUE(differ.empty()) << differ.size() << " pairs differ";
+            else
+                expectOnlyBorderline(differ, borderline);
+        }
 }
 
 TEST(NeighborList, MatchesBruteForce1dPeriodic) {

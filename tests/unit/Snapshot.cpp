@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <system_error>
 
 namespace {
 
@@ -36,11 +38,18 @@ io::ParticleData sample(int dim, std::size_t n) {
     return p;
 }
 
+// This process' scratch directory, removed at exit so that test runs leave nothing behind.
 fs::path tempDir() {
-    const auto dir =
-        fs::temp_directory_path() / ("billow_snapshot_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    return dir;
+    static const struct Scratch {
+        fs::path dir =
+            fs::temp_directory_path() / ("billow_snapshot_test_" + std::to_string(::getpid()));
+        ~Scratch() {
+            std::error_code ignored;
+            fs::remove_all(dir, ignored);
+        }
+    } scratch;
+    fs::create_directories(scratch.dir);
+    return scratch.dir;
 }
 
 TEST(Snapshot, RoundTripsThroughTheICReader) {
