@@ -15,8 +15,8 @@ namespace {
 
 using namespace billow;
 
-// Jittered lattice (uniform +-0.3 spacing) of side^3 particles with h for `n_ngb` neighbours,
-// ghosts included, and the grid covering box + halo.
+// Jittered lattice (uniform +-0.3 spacing) of side^3 particles with h for `n_ngb` neighbours
+// in a periodic box, and the grid wrapping over it.
 struct Scene {
     ParticleSet<3> particles{0};
     ScalarView<> radius;
@@ -43,7 +43,7 @@ struct Scene {
         const Box<3> box{{{double(side), double(side), double(side)}}, true};
         const double width = 2.0 * h0;
         // As the driver does in a box this long: nearest images along every dimension, so the
-        // plan has no ghosts and the grid wraps.
+        // plan has no ghosts and the grid wraps over the box.
         const unsigned wrap = 7u;
         const auto plan = buildHaloPlan(particles, box, width, wrap);
         updateGhosts(particles, box, plan, FieldBit::Position | FieldBit::SmoothingLength);

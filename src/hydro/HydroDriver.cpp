@@ -24,9 +24,12 @@ HydroDriver<Dim>::HydroDriver(const Box<Dim>& box, ParticleSet<Dim> particles, d
 namespace Impl {
 
 // The shortest periodic box, in search radii, whose neighbour search takes nearest images. A
-// pair within a support is under one radius apart, so beyond two radii its nearest image is
-// its only image within reach; the margin keeps that so while particles drift between builds.
-constexpr double kNearestImageBox = 2.5;
+// listed pair is under one radius apart at the build, and each particle moves less than half
+// a radius before the next (refreshNeighbors: 2h + 2 displacement <= radius), so a listed pair
+// stays under two radii apart: in a box longer than four radii its nearest image is, to the
+// end of the list's life, the image that was listed, whether or not it is within a support
+// (the wake-up pass reads pairs outside the supports too).
+constexpr double kNearestImageBox = 4.0;
 
 template <int Dim>
 void wrapPositions(const VectorView<Dim>& x, Index n, const Box<Dim>& box) {

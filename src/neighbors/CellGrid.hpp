@@ -12,14 +12,16 @@
 namespace billow {
 
 //! Cell geometry over [lo, hi) per dimension. Positions outside are clamped to the edge cells;
-//! clamping never increases a distance in cell units, so every pair closer than the search
-//! radius R lies within `reach[d]` cells of each other along d.
+//! along a dimension that does not wrap, clamping never increases a distance in cell units, so
+//! every pair closer than the search radius R lies within `reach[d]` cells of each other.
 //!
 //! Along a dimension that wraps, [lo, hi) is one period of a periodic box, and a pair's
 //! separation is the nearest image's (`separation`): a particle near one face finds its
 //! neighbours across the opposite face without copies of them (ghosts), as in GIZMO's and
 //! Phantom's periodic searches. This needs the period to exceed twice the largest distance a
-//! listed pair can have, so that the nearest image is the only one within reach.
+//! listed pair can have, so that the nearest image is the only one within reach, and the
+//! positions binned into such a grid to lie in [lo, hi) (wrapped): clamped, a position
+//! outside would sit in the wrong cell of the period.
 template <int Dim>
 struct CellGrid {
     kernels::Vec<Dim> lo;         //!< lower corner

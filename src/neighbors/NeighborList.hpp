@@ -262,9 +262,10 @@ KOKKOS_INLINE_FUNCTION std::size_t candidateCount(const int* c, const CellGrid<D
 
 //! Builds the neighbour list of particles [0, n_query) against [0, n_total) of `x`.
 //! `radius` holds the search radius of all n_total particles; the grid must be made for the
-//! largest of them (CellGrid::make's `radius`). With particle IDs `ids`, each row is ordered by
-//! stencil cell then ID: the same on every rank count, given the same grid, so the gather
-//! sums are the same bits however the particles are distributed.
+//! largest of them (CellGrid::make's `radius`), and along a dimension where it wraps the
+//! positions must lie in the period (wrapped into the box). With particle IDs `ids`, each row is
+//! ordered by stencil cell then ID: the same on every rank count, given the same grid, so the
+//! gather sums are the same bits however the particles are distributed.
 template <int Dim, class Space = ExecSpace>
 NeighborList<Dim, Space>
 buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space>& x,

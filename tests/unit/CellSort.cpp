@@ -143,7 +143,7 @@ TEST(CellGrid, SeparationIsTheNearestImageWhereTheGridWraps) {
     EXPECT_EQ(g.separation(-3.5, 0), 0.5);
     EXPECT_EQ(g.separation(1.5, 0), 1.5);
     EXPECT_EQ(g.separation(-1.5, 0), -1.5);
-    EXPECT_EQ(g.separation(9.0, 0), 1.0); // any distance: drift never breaks it
+    EXPECT_EQ(g.separation(9.0, 0), 1.0); // the nearest of any distance's images
     // Along a dimension that does not wrap the separation is unchanged, to the bit.
     for (const double dx : {7.5, -7.5, 1e-300, -1e-300, 1e300, 0.0})
         EXPECT_EQ(g.separation(dx, 1), dx);

@@ -208,6 +208,12 @@ TEST(NeighborList, MatchesBruteForceWithHaloWiderThanHalfTheBox) {
     checkAgainstBruteForce<3>(
         {300, 4.0, 1.0, 1.6, test::Layout::Random, true, NeighborCriterion::Symmetric});
 }
+TEST(NeighborList, MatchesBruteForceWithNearestImagesInAShortBox) {
+    // L = 2.6 search radii: 5 cells of 2 per radius, as wide as the stencil, which then takes
+    // each dimension whole; every candidate may be nearer through an edge.
+    checkAgainstBruteForce<3>(
+        {400, 10.0, 1.5, 1.9, test::Layout::Random, true, NeighborCriterion::Symmetric});
+}
 TEST(NeighborList, MatchesBruteForce1dLatticePeriodic) {
     checkAgainstBruteForce<1>(
         {200, 10.0, 0.125, 0.125, test::Layout::Lattice, true, NeighborCriterion::Gather});
@@ -217,27 +223,28 @@ TEST(NeighborList, MatchesBruteForce2dLatticePeriodicMixedH) {
         {900, 10.0, 0.35, 0.8, test::Layout::Lattice, true, NeighborCriterion::Symmetric});
 }
 
-// The list of a periodic 3D scenario in both forms: (bits, indices).
-std::pair<NeighborList<3, ExecSpace>, NeighborList<3, ExecSpace>> bothForms(const Scenario& s,
-                                                                            unsigned seed) {
+// The list of a periodic 3D scenario in both forms: (bits, indices); `wrap` as billowPairs'.
+std::pair<NeighborList<3, ExecSpace>, NeighborList<3, ExecSpace>>
+bothForms(const Scenario& s, unsigned seed, unsigned wrap = 0) {
     auto p = test::makeParticles<3>(s.n, s.L, s.h_min, s.h_max, s.layout, seed);
     Box<3> box{{{s.L, s.L, s.L}}, true};
     NeighborList<3, ExecSpace> bits, indices;
-    billowPairs<3, ExecSpace>(p, box, s, NeighborStorage::Bits, &bits);
-    billowPairs<3, ExecSpace>(p, box, s, NeighborStorage::Indices, &indices);
+    billowPairs<3, ExecSpace>(p, box, s, NeighborStorage::Bits, &bits, nullptr, wrap);
+    billowPairs<3, ExecSpace>(p, box, s, NeighborStorage::Indices, &indices, nullptr, wrap);
     return {bits, indices};
 }
 
 // Checks every row of a periodic 3D scenario's bit list against a reference that enumerates
 // the row's stencil on the host, candidate by candidate, without the bits: the decoder must
 // give exactly these neighbours in exactly this order, with the host batch (512) and with the
-// devices' (64). Returns the longest row. (Symmetric criterion.)
-std::size_t checkDecodedRows(const Scenario& s, unsigned seed) {
+// devices' (64). Returns the longest row. (Symmetric criterion; `wrap` as billowPairs': a
+// wrapped stencil's rows come in pieces.)
+std::size_t checkDecodedRows(const Scenario& s, unsigned seed, unsigned wrap = 0) {
     auto p = test::makeParticles<3>(s.n, s.L, s.h_min, s.h_max, s.layout, seed);
     Box<3> box{{{s.L, s.L, s.L}}, true};
     NeighborList<3, ExecSpace> list;
     ScalarView<> radius;
-    billowPairs<3, ExecSpace>(p, box, s, NeighborStorage::Bits, &list, &radius);
+    billowPairs<3, ExecSpace>(p, box, s, NeighborStorage::Bits, &list, &radius, wrap);
     const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.x);
     const auto R = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), radius);
     const auto cells = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.cell_offsets);
@@ -254,8 +261,10 @@ std::size_t checkDecodedRows(const Scenario& s, unsigned seed) {
             for (Index k = cells(first); k < cells(first + stencil.rowCells()); ++k) {
                 const Index j = sorted(k);
                 double r2 = 0.0;
-                for (int d = 0; d < 3; ++d)
-                    r2 += (x(i, d) - x(j, d)) * (x(i, d) - x(j, d));
+                for (int d = 0; d < 3; ++d) {
+                    const double dx = list.grid.separation(x(i, d) - x(j, d), d);
+                    r2 += dx * dx;
+                }
                 const double Rij = std::max(R(i), R(j)); // the Symmetric criterion
                 if (j != i && r2 < Rij * Rij)
                     expected.push_back(j);
@@ -287,18 +296,27 @@ TEST(NeighborList, BitsDecodeToTheStencilCandidatesInCellOrder) {
     const std::size_t longest = checkDecodedRows(
         {300, 4.0, 1.0, 1.6, test::Layout::Random, true, NeighborCriterion::Symmetric}, 22);
     EXPECT_GT(longest, 512u);
+    // Nearest images along every dimension, and along x and y only: rows wrap in pieces.
+    for (const unsigned wrap : {7u, 3u})
+        checkDecodedRows(
+            {1500, 10.0, 0.4, 1.0, test::Layout::Random, true, NeighborCriterion::Symmetric}, 23,
+            wrap);
 }
 
 TEST(NeighborList, BitsAndIndicesHoldTheSameRowsInTheSameOrder) {
-    const auto [bits, indices] = bothForms(
-        {1500, 10.0, 0.4, 1.0, test::Layout::Random, true, NeighborCriterion::Symmetric}, 9);
-    ASSERT_EQ(bits.storage, NeighborStorage::Bits);
-    ASSERT_EQ(indices.storage, NeighborStorage::Indices);
-    ASSERT_EQ(bits.pairs(), indices.pairs());
-    const ListedRows a = listedRows(bits);
-    const ListedRows b = listedRows(indices);
-    EXPECT_EQ(a.offsets, b.offsets);
-    EXPECT_EQ(a.neighbors, b.neighbors);
+    for (const unsigned wrap : {0u, 7u}) { // ghost copies; nearest images, rows in pieces
+        SCOPED_TRACE("dimensions that wrap: " + std::to_string(wrap));
+        const auto [bits, indices] = bothForms(
+            {1500, 10.0, 0.4, 1.0, test::Layout::Random, true, NeighborCriterion::Symmetric}, 9,
+            wrap);
+        ASSERT_EQ(bits.storage, NeighborStorage::Bits);
+        ASSERT_EQ(indices.storage, NeighborStorage::Indices);
+        ASSERT_EQ(bits.pairs(), indices.pairs());
+        const ListedRows a = listedRows(bits);
+        const ListedRows b = listedRows(indices);
+        EXPECT_EQ(a.offsets, b.offsets);
+        EXPECT_EQ(a.neighbors, b.neighbors);
+    }
 }
 
 TEST(NeighborList, BitsTakeAFractionOfTheIndices) {
@@ -321,8 +339,9 @@ TEST(NeighborList, SerialAndOpenMPAgreeExactly) {
     Box<3> box{{{s.L, s.L, s.L}}, true};
     NeighborList<3, Kokkos::Serial> serial;
     NeighborList<3, Kokkos::OpenMP> openmp;
-    billowPairs<3, Kokkos::Serial>(p_serial, box, s, NeighborStorage::Bits, &serial);
-    billowPairs<3, Kokkos::OpenMP>(p_openmp, box, s, NeighborStorage::Bits, &openmp);
+    // Nearest images along x and y, copies along z: both forms in one list.
+    billowPairs<3, Kokkos::Serial>(p_serial, box, s, NeighborStorage::Bits, &serial, nullptr, 3u);
+    billowPairs<3, Kokkos::OpenMP>(p_openmp, box, s, NeighborStorage::Bits, &openmp, nullptr, 3u);
     ASSERT_EQ(serial.pairs(), openmp.pairs());
     const ListedRows a = listedRows(serial);
     const ListedRows b = listedRows(openmp);
