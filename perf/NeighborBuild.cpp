@@ -5,6 +5,7 @@
 //! Timings only: nothing here asserts a speed.
 #include "comm/Halo.hpp"
 #include "neighbors/NeighborList.hpp"
+#include "neighbors/PeriodicLayout.hpp"
 #include "smoothing/KernelList.hpp"
 
 #include <benchmark/benchmark.h>
@@ -42,15 +43,15 @@ struct Scene {
         Kokkos::deep_copy(particles.h, h);
         const Box<3> box{{{double(side), double(side), double(side)}}, true};
         const double width = 2.0 * h0;
-        // As the driver does in a box this long: nearest images along every dimension, so the
-        // plan has no ghosts and the grid wraps over the box.
-        const unsigned wrap = 7u;
-        const auto plan = buildHaloPlan(particles, box, width, wrap);
+        // As the driver does (in a box this long: nearest images along every dimension, so the
+        // plan has no ghosts and the grid wraps over the box).
+        const PeriodicLayout<3> layout = periodicLayout(box, width);
+        const auto plan = buildHaloPlan(particles, box, width, layout.wrap);
         updateGhosts(particles, box, plan, FieldBit::Position | FieldBit::SmoothingLength);
         radius = ScalarView<>("radius", particles.nTotal());
         Kokkos::deep_copy(radius, width);
-        kernels::Vec<3> lo{{0.0, 0.0, 0.0}}, hi{{double(side), double(side), double(side)}};
-        grid = CellGrid<3>::make(lo, hi, width, 4L * particles.nTotal(), 2, wrap);
+        grid =
+            CellGrid<3>::make(layout.lo, layout.hi, width, 4L * particles.nTotal(), 2, layout.wrap);
         n_local = n;
     }
 };

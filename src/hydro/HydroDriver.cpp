@@ -6,6 +6,7 @@
 #include "comm/Migrate.hpp"
 #include "core/Reduce.hpp"
 #include "io/InputError.hpp"
+#include "neighbors/PeriodicLayout.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -22,14 +23,6 @@ HydroDriver<Dim>::HydroDriver(const Box<Dim>& box, ParticleSet<Dim> particles, d
       _imbalance(imbalance), _storage(storage) {}
 
 namespace Impl {
-
-// The shortest periodic box, in search radii, whose neighbour search takes nearest images. A
-// listed pair is under one radius apart at the build, and each particle moves less than half
-// a radius before the next (refreshNeighbors: 2h + 2 displacement <= radius), so a listed pair
-// stays under two radii apart: in a box longer than four radii its nearest image is, to the
-// end of the list's life, the image that was listed, whether or not it is within a support
-// (the wake-up pass reads pairs outside the supports too).
-constexpr double kNearestImageBox = 4.0;
 
 template <int Dim>
 void wrapPositions(const VectorView<Dim>& x, Index n, const Box<Dim>& box) {
@@ -199,12 +192,10 @@ void HydroDriver<Dim>::rebuildNeighbors(bool reorder) {
     unsigned wrap = 0;
     kernels::Vec<Dim> lo, hi;
     if (_box.periodic) {
-        for (int d = 0; d < Dim; ++d) {
-            const bool nearest = _box.length[d] >= Impl::kNearestImageBox * width;
-            wrap |= nearest ? 1u << d : 0u;
-            lo[d] = nearest ? 0.0 : -width;
-            hi[d] = _box.length[d] + (nearest ? 0.0 : width);
-        }
+        const PeriodicLayout<Dim> layout = periodicLayout(_box, width);
+        wrap = layout.wrap;
+        lo = layout.lo;
+        hi = layout.hi;
     } else {
         lo = Impl::extremum<Dim>(_particles.x, n, false, _comm);
         hi = Impl::extremum<Dim>(_particles.x, n, true, _comm);

@@ -1,6 +1,7 @@
 //! \brief Counting sort by cell: every particle once, in its own cell, in index order; the
 //! grid's stencil and nearest images where it wraps.
 #include "neighbors/CellSort.hpp"
+#include "neighbors/PeriodicLayout.hpp"
 #include "support/RandomParticles.hpp"
 
 #include <gtest/gtest.h>
@@ -132,6 +133,25 @@ TEST(StencilRows, WrapsVisitingEachCellWithinReachOnce) {
                             }
                     }
             }
+}
+
+// The driver's rule: nearest images along a periodic dimension at least four search widths
+// long, the grid over one period there and over the box and a width either side elsewhere.
+TEST(PeriodicLayout, NearestImagesFromFourSearchWidths) {
+    const Box<3> box{{{4.0, 3.999, 10.0}}, true};
+    const auto layout = periodicLayout(box, 1.0);
+    EXPECT_EQ(layout.wrap, 0b101u);
+    const double lo[3] = {0.0, -1.0, 0.0}, hi[3] = {4.0, 3.999 + 1.0, 10.0};
+    for (int d = 0; d < 3; ++d) {
+        EXPECT_EQ(layout.lo[d], lo[d]) << "d " << d;
+        EXPECT_EQ(layout.hi[d], hi[d]) << "d " << d;
+    }
+    EXPECT_EQ(nearestImageDimensions(box, 0.5), 0b111u);
+    EXPECT_EQ(nearestImageDimensions(box, 3.0), 0u);
+    // A mask of the caller's: copies along x even where the rule would wrap.
+    const auto chosen = periodicLayout(box, 1.0, 0b100u);
+    EXPECT_EQ(chosen.lo[0], -1.0);
+    EXPECT_EQ(chosen.hi[0], 5.0);
 }
 
 TEST(CellGrid, SeparationIsTheNearestImageWhereTheGridWraps) {

@@ -1,6 +1,7 @@
 //! \brief Neighbour lists against brute force, periodic wrap included, on every host back end.
 #include "neighbors/NeighborList.hpp"
 #include "comm/Halo.hpp"
+#include "neighbors/PeriodicLayout.hpp"
 #include "support/RandomParticles.hpp"
 
 #include <gtest/gtest.h>
@@ -46,13 +47,8 @@ std::vector<Pair> billowPairs(ParticleSet<Dim>& p, const Box<Dim>& box, const Sc
     Kokkos::parallel_for(
         "test::radius", Kokkos::RangePolicy<ExecSpace>(0, total),
         KOKKOS_LAMBDA(const Index i) { radius(i) = 2.0 * h(i); });
-    kernels::Vec<Dim> lo, hi;
-    for (int d = 0; d < Dim; ++d) {
-        const bool wraps = (wrap >> d & 1u) != 0;
-        lo[d] = wraps ? 0.0 : -width;
-        hi[d] = s.L + (wraps ? 0.0 : width);
-    }
-    const auto grid = CellGrid<Dim>::make(lo, hi, width, 1 << 22, 2, wrap);
+    const PeriodicLayout<Dim> layout = periodicLayout(box, width, wrap);
+    const auto grid = CellGrid<Dim>::make(layout.lo, layout.hi, width, 1 << 22, 2, wrap);
     auto list = buildNeighborList<Dim, Space>(p.x, radius, p.nLocal(), total, grid, s.criterion, {},
                                               storage);
     const ListedRows rows = listedRows(list);
