@@ -42,6 +42,11 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT Kokkos_ENABLE_CUDA)
   # square root with a compare and a library call: the pair loops' 1-2 per pair. Results are
   # the same bits (docs/performance.md: SPH step -6%, MFM -3%, medians of 3 alternating runs).
   target_compile_options(billow_warnings INTERFACE $<$<CONFIG:Release>:-fno-math-errno>)
+  # billow never enables floating-point traps. Assuming it might, GCC will not convert a float
+  # field (FieldKind::Single) to double where the source has not already decided to use it:
+  # the force pass' terms, sunk under the lane's "counts", left its lanes unvectorised at 2.2 x
+  # the time (docs/performance.md, "Derived fields in float"). Results are the same bits.
+  target_compile_options(billow_warnings INTERFACE $<$<CONFIG:Release>:-fno-trapping-math>)
   # No multiply-add fused that the source does not write: the same bits whatever the vector
   # width (SSE2, AVX2, AVX-512), with or without BILLOW_NATIVE, and in the pair loops' lane form
   # as one pair at a time (src/neighbors/NeighborLoop.hpp).

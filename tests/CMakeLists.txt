@@ -21,6 +21,7 @@ add_executable(billow_unit_tests
   unit/NeighborList.cpp
   unit/PairLanes.cpp
   unit/Halo.cpp
+  unit/ParticleSet.cpp
   unit/Deck.cpp
   unit/Snapshot.cpp
   unit/Reduce.cpp

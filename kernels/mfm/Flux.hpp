@@ -86,15 +86,19 @@ struct MfmFace {
     static constexpr int Dim = Kernel::dim; //!< dimension
     using Scalars = Kokkos::View<double*, Mem>;
     using Vectors = Kokkos::View<double* [Dim], Mem>;
-    using Tensors = Kokkos::View<double* [Dim][Dim], Mem>;
+    using Singles = Kokkos::View<float*, Mem>;
+    using SingleVectors = Kokkos::View<float* [Dim], Mem>;
+    using SingleTensors = Kokkos::View<float* [Dim][Dim], Mem>;
     using Ids = Kokkos::View<std::int64_t*, Mem>;
     using Particle = FaceParticle<Dim>; //!< one side's fields
 
-    MfmParams params;            //!< options
-    Scalars m, h, rho, P;        //!< locals and ghosts
-    Vectors v, grad_rho, grad_P; //!< locals and ghosts
-    Tensors B, grad_v;           //!< locals and ghosts
-    Ids id;                      //!< particle IDs, locals and ghosts
+    MfmParams params;               //!< options
+    Scalars m, h;                   //!< locals and ghosts
+    Singles rho, P;                 //!< locals and ghosts
+    Vectors v;                      //!< locals and ghosts
+    SingleVectors grad_rho, grad_P; //!< locals and ghosts
+    SingleTensors B, grad_v;        //!< locals and ghosts
+    Ids id;                         //!< particle IDs, locals and ghosts
 
     //! The fields of particle k.
     KOKKOS_FORCEINLINE_FUNCTION Particle particle(int k) const {
@@ -267,15 +271,16 @@ struct MfmFluxPass {
     using Scalars = Kokkos::View<double*, Mem>;
     using Vectors = Kokkos::View<double* [Dim], Mem>;
     using Ints = Kokkos::View<int*, Mem>;
+    using Singles = Kokkos::View<float*, Mem>;
 
     MfmFace<Kernel, Riemann, Mem, Viscosity, Pairwise> face; //!< the pair arithmetic
     double tick;                                             //!< seconds per integer time unit
     int evaluation;                                          //!< index of this evaluation
-    Scalars c;                                               //!< sound speeds, locals and ghosts
+    Singles c;                                               //!< sound speeds, locals and ghosts
     Ints step_begin, step_end;                               //!< current steps, locals and ghosts
     Vectors acceleration;                                    //!< output dv/dt (locals)
     Scalars rate;                      //!< output de/dt of the specific total energy (locals)
-    Scalars signal;                    //!< output max_j v_sig,ij (locals)
+    Singles signal;                    //!< output max_j v_sig,ij (locals)
     Scalars dt_limit;                  //!< output time-step limit (locals)
     Ints evaluated_at, evaluated_step; //!< output: `evaluation` and the step, for the reactions
     Scalars dt_diffusion;              //!< viscosity only: output C h^2 / nu (locals)

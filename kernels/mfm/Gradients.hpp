@@ -57,14 +57,15 @@ template <class Kernel, class Mem>
 struct MfmVolumePass {
     static constexpr int Dim = Kernel::dim; //!< dimension
     using Scalars = Kokkos::View<double*, Mem>;
-    using Tensors = Kokkos::View<double* [Dim][Dim], Mem>;
+    using Singles = Kokkos::View<float*, Mem>;
+    using SingleTensors = Kokkos::View<float* [Dim][Dim], Mem>;
 
     MfmParams params;               //!< options
     Scalars m;                      //!< masses (locals)
     Scalars h;                      //!< smoothing lengths (locals; written while iterating)
     HIteration<Dim, Mem> iteration; //!< h iteration state (its h is `h`)
-    Scalars rho, condition;         //!< outputs (locals)
-    Tensors B;                      //!< output B_i (locals)
+    Singles rho, condition;         //!< outputs (locals)
+    SingleTensors B;                //!< output B_i (locals)
 
     //! Per-particle sums, held in registers.
     struct Accumulator {
@@ -143,15 +144,17 @@ struct MfmGradientPass {
     static constexpr int Dim = Kernel::dim; //!< dimension
     using Scalars = Kokkos::View<double*, Mem>;
     using Vectors = Kokkos::View<double* [Dim], Mem>;
-    using Tensors = Kokkos::View<double* [Dim][Dim], Mem>;
+    using Singles = Kokkos::View<float*, Mem>;
+    using SingleVectors = Kokkos::View<float* [Dim], Mem>;
+    using SingleTensors = Kokkos::View<float* [Dim][Dim], Mem>;
 
-    Scalars m, h;             //!< locals
-    Scalars rho, P;           //!< locals and ghosts
-    Vectors v;                //!< locals and ghosts
-    Tensors B;                //!< locals
-    Vectors grad_rho, grad_P; //!< outputs (locals)
-    Tensors grad_v;           //!< output grad_v(i, a, b) = d v_a / d x_b (locals)
-    Scalars div;              //!< output div v = trace grad_v (locals)
+    Scalars m, h;                   //!< locals
+    Singles rho, P;                 //!< locals and ghosts
+    Vectors v;                      //!< locals and ghosts
+    SingleTensors B;                //!< locals
+    SingleVectors grad_rho, grad_P; //!< outputs (locals)
+    SingleTensors grad_v;           //!< output grad_v(i, a, b) = d v_a / d x_b (locals)
+    Singles div;                    //!< output div v = trace grad_v (locals)
 
     //! Per-particle sums of (f_j - f_i)(x_j - x_i) W(h_i), held in registers.
     struct Accumulator {

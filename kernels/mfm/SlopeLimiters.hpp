@@ -53,14 +53,17 @@ struct MfmLimiterPass {
     static constexpr int Q = kLimitedQuantities<Dim>; //!< limited primitives
     using Scalars = Kokkos::View<double*, Mem>;
     using Vectors = Kokkos::View<double* [Dim], Mem>;
-    using Tensors = Kokkos::View<double* [Dim][Dim], Mem>;
+    using Singles = Kokkos::View<float*, Mem>;
+    using SingleVectors = Kokkos::View<float* [Dim], Mem>;
+    using SingleTensors = Kokkos::View<float* [Dim][Dim], Mem>;
 
-    MfmParams params;         //!< options
-    Scalars h, rho, P;        //!< locals and ghosts
-    Vectors v;                //!< locals and ghosts
-    Scalars condition;        //!< locals
-    Vectors grad_rho, grad_P; //!< locals, limited in place
-    Tensors grad_v;           //!< locals, limited in place
+    MfmParams params;               //!< options
+    Scalars h;                      //!< locals and ghosts
+    Singles rho, P;                 //!< locals and ghosts
+    Vectors v;                      //!< locals and ghosts
+    Singles condition;              //!< locals
+    SingleVectors grad_rho, grad_P; //!< locals, limited in place
+    SingleTensors grad_v;           //!< locals, limited in place
 
     //! Extremes per quantity, held in registers.
     struct Accumulator {

@@ -22,6 +22,7 @@ struct SphDensityPass {
     using Scalars = Kokkos::View<double*, Mem>;
     using Vectors = Kokkos::View<double* [Dim], Mem>;
     using Ints = Kokkos::View<int*, Mem>;
+    using Singles = Kokkos::View<float*, Mem>;
 
     SphParams params;               //!< options
     double tick;                    //!< seconds per integer time unit (for the switch's dt)
@@ -29,13 +30,13 @@ struct SphDensityPass {
     Scalars m;                      //!< masses (locals and ghosts)
     Vectors v;                      //!< velocities (locals and ghosts)
     Scalars u;                      //!< specific energies (locals and ghosts; conduction only)
-    Scalars div_previous;           //!< div v of the previous evaluation (locals and ghosts)
+    Singles div_previous;           //!< div v of the previous evaluation (locals and ghosts)
     Scalars thermal;                //!< A or u of the locals
     Scalars h;                      //!< smoothing lengths (locals; written while iterating)
     HIteration<Dim, Mem> iteration; //!< h iteration state (its h is `h`)
     Ints step_begin;                //!< start of the current step, integer time (locals)
-    Scalars c;                      //!< sound speeds of the last evaluation (locals and ghosts)
-    Scalars rho, omega, div, curl, balsara, alpha, alpha_c; //!< outputs (locals)
+    Singles c;                      //!< sound speeds of the last evaluation (locals and ghosts)
+    Singles rho, omega, div, curl, balsara, alpha, alpha_c; //!< outputs (locals)
 
     //! Per-particle sums, held in registers.
     struct Accumulator {

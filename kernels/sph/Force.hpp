@@ -26,19 +26,22 @@ struct SphForcePass {
     using Vectors = Kokkos::View<double* [Dim], Mem>;
     using Ints = Kokkos::View<int*, Mem>;
     using Tensors = Kokkos::View<double* [Dim][Dim], Mem>;
+    using Singles = Kokkos::View<float*, Mem>;
 
-    SphParams params;                               //!< options
-    double tick;                                    //!< seconds per integer time unit
-    Scalars m, h, rho, P, omega, c, alpha, balsara; //!< locals and ghosts
-    Vectors v;                                      //!< velocities, locals and ghosts
-    Scalars u, alpha_c;                             //!< conduction only, locals and ghosts
-    Tensors grad_v;                                 //!< viscosity only: eq. 4.22, locals and ghosts
-    Ints step_begin, step_end;                      //!< current steps, locals and ghosts
-    Vectors acceleration;                           //!< output dv/dt (locals)
-    Scalars rate;                                   //!< output dA/dt or du/dt (locals)
-    Scalars signal;                                 //!< output max_j v_sig,ij (locals)
-    Scalars dt_limit;                               //!< output time-step limit (locals)
-    Scalars dt_diffusion;                           //!< viscosity only: output C h^2 / nu (locals)
+    SphParams params;                         //!< options
+    double tick;                              //!< seconds per integer time unit
+    Scalars m, h;                             //!< locals and ghosts
+    Singles rho, P, omega, c, alpha, balsara; //!< locals and ghosts
+    Vectors v;                                //!< velocities, locals and ghosts
+    Scalars u;                                //!< conduction only, locals and ghosts
+    Singles alpha_c;                          //!< conduction only, locals and ghosts
+    Tensors grad_v;                           //!< viscosity only: eq. 4.22, locals and ghosts
+    Ints step_begin, step_end;                //!< current steps, locals and ghosts
+    Vectors acceleration;                     //!< output dv/dt (locals)
+    Scalars rate;                             //!< output dA/dt or du/dt (locals)
+    Singles signal;                           //!< output max_j v_sig,ij (locals)
+    Scalars dt_limit;                         //!< output time-step limit (locals)
+    Scalars dt_diffusion;                     //!< viscosity only: output C h^2 / nu (locals)
 
     //! Per-particle sums, held in registers.
     struct Accumulator {
@@ -67,7 +70,8 @@ struct SphForcePass {
     //! so the two evaluations of a pair use the same bits and its forces stay exact negatives.
     KOKKOS_INLINE_FUNCTION void pairFactors(int k, double& inv_H, double& P_term) const {
         const double H = Kernel::support * h(k);
-        const double q = omega(k) * rho(k) * rho(k);
+        const double rho_k = rho(k); // in double before the products: rho is stored in float
+        const double q = omega(k) * rho_k * rho_k;
         const double inv = 1.0 / (H * q);
         inv_H = q * inv;
         P_term = P(k) * H * inv;

@@ -19,6 +19,7 @@ struct WakeUpPass {
     using Scalars = Kokkos::View<double*, Mem>;
     using Vectors = Kokkos::View<double* [Dim], Mem>;
     using Ints = Kokkos::View<int*, Mem>;
+    using Singles = Kokkos::View<float*, Mem>;
 
     double factor;                       //!< f_w of eq. 2.21
     double step_ratio;                   //!< largest allowed step ratio between neighbours
@@ -27,8 +28,8 @@ struct WakeUpPass {
     bool correct_kicks;                  //!< redo the woken particle's opening half kick
     int ti_now;                          //!< current integer time
     Vectors v;                           //!< velocities (locals and ghosts)
-    Scalars c;                           //!< sound speeds (locals and ghosts)
-    Scalars signal;                      //!< the inactive particle's own signal velocity (locals)
+    Singles c;                           //!< sound speeds (locals and ghosts)
+    Singles signal;                      //!< the inactive particle's own signal velocity (locals)
     Ints step_begin;                     //!< locals and ghosts
     Ints step_end;                       //!< locals and ghosts; written for woken rows
     Vectors acceleration, kick_velocity; //!< locals
@@ -57,7 +58,9 @@ struct WakeUpPass {
     KOKKOS_INLINE_FUNCTION void interact(int j, int i, const PairGeometry<Dim>& pair,
                                          Accumulator& a) const {
         (void)j;
-        if (step_begin(i) != ti_now || !(pair.r > 0.0))
+        // r2, not r: most neighbours are inactive, and a test of r let GCC take the square
+        // root ahead of the step test on every pair (-fno-trapping-math; 3.4 x the time).
+        if (step_begin(i) != ti_now || !(pair.r2 > 0.0))
             return;
         const int step_i = step_end(i) - step_begin(i);
         double w = 0.0;

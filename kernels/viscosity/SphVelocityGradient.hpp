@@ -16,11 +16,13 @@ struct SphVelocityGradientPass {
     using Scalars = Kokkos::View<double*, Mem>;
     using Vectors = Kokkos::View<double* [Dim], Mem>;
     using Tensors = Kokkos::View<double* [Dim][Dim], Mem>;
+    using Singles = Kokkos::View<float*, Mem>;
 
     Scalars m;      //!< masses (locals and ghosts)
     Vectors v;      //!< velocities (locals and ghosts)
-    Scalars h, rho; //!< smoothing lengths and densities (locals)
-    Tensors grad_v; //!< output G_i (locals)
+    Scalars h;      //!< smoothing lengths (locals)
+    Singles rho;    //!< densities (locals)
+    Tensors grad_v; //!< output G_i (locals), in double: see Field::ViscousVelocityGradient
 
     //! Per-particle sums, held in registers.
     struct Accumulator {

@@ -131,7 +131,7 @@ std::string densitySummary(const HydroDriver<Dim>& driver) {
     const auto& p = driver.particles();
     if (!p.has(Field::Density))
         return "";
-    const auto rho = p.scalar(Field::Density);
+    const auto rho = p.single(Field::Density);
     const auto m = p.m;
     const auto mass = deterministicSum<1>(
         "billow::Simulation::densityCheck", p.nLocal(),

@@ -11,41 +11,54 @@
 namespace billow {
 
 //! How an optional field is stored per particle.
+//!
+//! The Single kinds hold a quantity in float that every step derives anew from the evolved state
+//! (density, pressure, gradients, switches), as SWIFT and Gadget do: half the memory, and the
+//! passes still compute and sum in double. The evolved state (x, v, m, h, the thermal variable,
+//! the kicks) and the sums a pass writes for the integrator (accelerations, rates, reactions)
+//! stay in double, so conservation holds to double round-off: both sides of a pair read the
+//! same stored values, whatever their precision. One derived field stays double for that same
+//! reason: SPH's physical-viscosity gradient (ViscousVelocityGradient), whose heating
+//! S_i : G_i / rho_i is the pair forces' work only with the very G the forces use.
 enum class FieldKind {
-    Scalar, //!< one double: View<double*>
-    Vector, //!< Dim doubles: View<double*[Dim]>
-    Tensor, //!< Dim x Dim doubles: View<double*[Dim][Dim]>
-    Integer //!< one int: View<int*>
+    Scalar,       //!< one double: View<double*>
+    Vector,       //!< Dim doubles: View<double*[Dim]>
+    Tensor,       //!< Dim x Dim doubles: View<double*[Dim][Dim]>
+    Integer,      //!< one int: View<int*>
+    Single,       //!< one float: View<float*>
+    SingleVector, //!< Dim floats: View<float*[Dim]>
+    SingleTensor  //!< Dim x Dim floats: View<float*[Dim][Dim]>
 };
 
 // One entry per optional field: X(enumerator, kind, snapshot dataset name).
 #define BILLOW_OPTIONAL_FIELDS(X)                                                                  \
     X(InternalEnergy, Scalar, "InternalEnergy")                                                    \
-    X(Density, Scalar, "Density")                                                                  \
-    X(Pressure, Scalar, "Pressure")                                                                \
+    X(Density, Single, "Density")                                                                  \
+    X(Pressure, Single, "Pressure")                                                                \
     X(Entropy, Scalar, "Entropy")                                                                  \
-    X(SoundSpeed, Scalar, "SoundSpeed")                                                            \
-    X(Omega, Scalar, "GradHTerm")                                                                  \
+    X(SoundSpeed, Single, "SoundSpeed")                                                            \
+    X(Omega, Single, "GradHTerm")                                                                  \
     X(Acceleration, Vector, "Acceleration")                                                        \
     X(ThermalRate, Scalar, "ThermalRate")                                                          \
     X(KickVelocity, Vector, "KickVelocity")                                                        \
     X(KickThermal, Scalar, "KickThermal")                                                          \
-    X(SignalVelocity, Scalar, "SignalVelocity")                                                    \
+    X(SignalVelocity, Single, "SignalVelocity")                                                    \
     X(TimeStepLimit, Scalar, "TimeStepLimit")                                                      \
     X(StepBegin, Integer, "StepBegin")                                                             \
     X(StepEnd, Integer, "StepEnd")                                                                 \
-    X(VelocityDivergence, Scalar, "VelocityDivergence")                                            \
-    X(PreviousDivergence, Scalar, "PreviousVelocityDivergence")                                    \
-    X(VelocityCurl, Scalar, "VelocityCurl")                                                        \
-    X(BalsaraSwitch, Scalar, "BalsaraSwitch")                                                      \
-    X(ViscosityAlpha, Scalar, "ViscosityAlpha")                                                    \
-    X(ConductivityAlpha, Scalar, "ConductivityAlpha")                                              \
+    X(VelocityDivergence, Single, "VelocityDivergence")                                            \
+    X(PreviousDivergence, Single, "PreviousVelocityDivergence")                                    \
+    X(VelocityCurl, Single, "VelocityCurl")                                                        \
+    X(BalsaraSwitch, Single, "BalsaraSwitch")                                                      \
+    X(ViscosityAlpha, Single, "ViscosityAlpha")                                                    \
+    X(ConductivityAlpha, Single, "ConductivityAlpha")                                              \
     X(TotalEnergy, Scalar, "SpecificTotalEnergy")                                                  \
-    X(GradientMatrix, Tensor, "GradientMatrix")                                                    \
-    X(ConditionNumber, Scalar, "ConditionNumber")                                                  \
-    X(DensityGradient, Vector, "DensityGradient")                                                  \
-    X(PressureGradient, Vector, "PressureGradient")                                                \
-    X(VelocityGradient, Tensor, "VelocityGradient")                                                \
+    X(GradientMatrix, SingleTensor, "GradientMatrix")                                              \
+    X(ConditionNumber, Single, "ConditionNumber")                                                  \
+    X(DensityGradient, SingleVector, "DensityGradient")                                            \
+    X(PressureGradient, SingleVector, "PressureGradient")                                          \
+    X(VelocityGradient, SingleTensor, "VelocityGradient")                                          \
+    X(ViscousVelocityGradient, Tensor, "ViscousVelocityGradient")                                  \
     X(EvaluatedAt, Integer, "EvaluatedAt")                                                         \
     X(EvaluatedStep, Integer, "EvaluatedStep")                                                     \
     X(ClosingImpulse, Vector, "ClosingReactionMomentum")                                           \

@@ -57,6 +57,15 @@ ParticleSet<Dim>::ParticleSet(Index n_local, FieldMask fields, FieldMask ghost_f
         case FieldKind::Integer:
             _integers[k] = IntegerView<>(label, n_local);
             break;
+        case FieldKind::Single:
+            _singles[k] = SingleView<>(label, n_local);
+            break;
+        case FieldKind::SingleVector:
+            _single_vectors[k] = SingleVectorView<Dim>(label, n_local);
+            break;
+        case FieldKind::SingleTensor:
+            _single_tensors[k] = SingleTensorView<Dim>(label, n_local);
+            break;
         }
     }
     _capacity = n_local;
@@ -137,6 +146,24 @@ template <int Dim>
 const IntegerView<>& ParticleSet<Dim>::integer(Field f) const {
     check(f, FieldKind::Integer);
     return _integers[static_cast<int>(f)];
+}
+
+template <int Dim>
+const SingleView<>& ParticleSet<Dim>::single(Field f) const {
+    check(f, FieldKind::Single);
+    return _singles[static_cast<int>(f)];
+}
+
+template <int Dim>
+const SingleVectorView<Dim>& ParticleSet<Dim>::singleVector(Field f) const {
+    check(f, FieldKind::SingleVector);
+    return _single_vectors[static_cast<int>(f)];
+}
+
+template <int Dim>
+const SingleTensorView<Dim>& ParticleSet<Dim>::singleTensor(Field f) const {
+    check(f, FieldKind::SingleTensor);
+    return _single_tensors[static_cast<int>(f)];
 }
 
 template class ParticleSet<1>;

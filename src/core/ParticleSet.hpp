@@ -23,6 +23,15 @@ using TensorView = Kokkos::View<double* [Dim][Dim], Space>;
 //! One int per particle (time bins, flags).
 template <class Space = MemSpace>
 using IntegerView = Kokkos::View<int*, Space>;
+//! One float per particle: a derived quantity (FieldKind::Single).
+template <class Space = MemSpace>
+using SingleView = Kokkos::View<float*, Space>;
+//! Dim floats per particle: a derived vector (FieldKind::SingleVector).
+template <int Dim, class Space = MemSpace>
+using SingleVectorView = Kokkos::View<float* [Dim], Space>;
+//! Dim x Dim floats per particle: a derived matrix (FieldKind::SingleTensor).
+template <int Dim, class Space = MemSpace>
+using SingleTensorView = Kokkos::View<float* [Dim][Dim], Space>;
 
 //! Structure of arrays for one particle species in Dim dimensions.
 template <int Dim>
@@ -78,6 +87,12 @@ public:
     const TensorView<Dim>& tensor(Field f) const;
     //! An optional integer field.
     const IntegerView<>& integer(Field f) const;
+    //! An optional scalar field held in float.
+    const SingleView<>& single(Field f) const;
+    //! An optional vector field held in float.
+    const SingleVectorView<Dim>& singleVector(Field f) const;
+    //! An optional tensor field held in float.
+    const SingleTensorView<Dim>& singleTensor(Field f) const;
 
     //! Calls `visit(view, bit)` for every allocated View (core and optional), with the mask
     //! bit that names it: the one loop behind growth, reordering and ghost copies.
@@ -118,6 +133,15 @@ private:
             case FieldKind::Integer:
                 visit(self._integers[k], f);
                 break;
+            case FieldKind::Single:
+                visit(self._singles[k], f);
+                break;
+            case FieldKind::SingleVector:
+                visit(self._single_vectors[k], f);
+                break;
+            case FieldKind::SingleTensor:
+                visit(self._single_tensors[k], f);
+                break;
             }
         }
     }
@@ -134,6 +158,9 @@ private:
     std::array<VectorView<Dim>, kFieldCount> _vectors;
     std::array<TensorView<Dim>, kFieldCount> _tensors;
     std::array<IntegerView<>, kFieldCount> _integers;
+    std::array<SingleView<>, kFieldCount> _singles;
+    std::array<SingleVectorView<Dim>, kFieldCount> _single_vectors;
+    std::array<SingleTensorView<Dim>, kFieldCount> _single_tensors;
 };
 
 } // namespace billow

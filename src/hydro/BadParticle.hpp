@@ -4,6 +4,7 @@
 
 #include "core/ParticleSet.hpp"
 
+#include <type_traits>
 #include <utility>
 
 namespace billow {
@@ -14,7 +15,7 @@ namespace billow {
 template <int Dim>
 std::pair<Index, const char*> firstBadParticle(const ParticleSet<Dim>& p, const IndexView<>& rows,
                                                Field thermal) {
-    const auto rho = p.scalar(Field::Density);
+    const auto rho = p.single(Field::Density);
     const auto q = p.scalar(thermal);
     const auto a = p.vector(Field::Acceleration);
     const auto q_dot = p.scalar(Field::ThermalRate);
@@ -40,10 +41,10 @@ std::pair<Index, const char*> firstBadParticle(const ParticleSet<Dim>& p, const 
         Kokkos::Min<Index>(first));
     if (first == Kokkos::reduction_identity<Index>::min())
         return {-1, nullptr};
-    auto host = [&](const ScalarView<>& view) {
-        double value = 0.0;
+    auto host = [&](const auto& view) {
+        typename std::decay_t<decltype(view)>::non_const_value_type value = 0;
         Kokkos::deep_copy(value, Kokkos::subview(view, first));
-        return value;
+        return static_cast<double>(value);
     };
     const double rho_i = host(rho), h_i = host(h), q_i = host(q), q_dot_i = host(q_dot);
     double v2 = 0.0;

@@ -213,11 +213,14 @@ void HydroDriver<Dim>::rebuildNeighbors(bool reorder) {
                          FieldBit::Position | FieldBit::SmoothingLength | FieldBit::Id);
 
     const Index total = _particles.nTotal();
-    _radius = ScalarView<>("billow::HydroDriver::radius", total);
-    Impl::searchRadius<Dim>(_particles.h, _radius, total, factor);
     _neighbors = {}; // freed before the new list is built, which needs as much again
-    _neighbors = buildNeighborList<Dim>(_particles.x, _radius, n, total, grid, _criterion,
-                                        _particles.id, _storage);
+    {
+        // Held for the build only: afterwards a local's radius is factor h_built.
+        ScalarView<> radius("billow::HydroDriver::radius", total);
+        Impl::searchRadius<Dim>(_particles.h, radius, total, factor);
+        _neighbors = buildNeighborList<Dim>(_particles.x, radius, n, total, grid, _criterion,
+                                            _particles.id, _storage);
+    }
     _x_built = VectorView<Dim>("billow::HydroDriver::xBuilt", n);
     Kokkos::deep_copy(_x_built, Kokkos::subview(_particles.x, std::make_pair(0, n), Kokkos::ALL));
     _h_built = ScalarView<>("billow::HydroDriver::hBuilt", n);
@@ -286,13 +289,15 @@ bool HydroDriver<Dim>::refreshNeighbors() {
     d2_max = _comm.max(d2_max);
     const double margin = 2.0 * math::sqrt(d2_max);
     const auto h = _particles.h;
-    const auto radius = _radius;
+    const auto h_built = _h_built;
+    const double factor = searchFactor();
     Index too_wide = 1;
     if (d2_max < 1e300)
         Kokkos::parallel_reduce(
             "billow::HydroDriver::listValid", Kokkos::RangePolicy<ExecSpace>(0, n),
             KOKKOS_LAMBDA(const Index i, Index& bad) {
-                bad += 2.0 * h(i) + margin > radius(i) ? 1 : 0;
+                // factor h_built(i) is the radius the list was built with, to the bit.
+                bad += 2.0 * h(i) + margin > factor * h_built(i) ? 1 : 0;
             },
             too_wide);
     if (_comm.sum(too_wide) > 0) {
@@ -330,8 +335,7 @@ std::size_t HydroDriver<Dim>::residentBytes() const {
     std::size_t bytes = bytesOf(p.x) + bytesOf(p.v) + bytesOf(p.m) + bytesOf(p.h) + bytesOf(p.id);
     p.forEachOptionalView([&](const auto& view, Field) { bytes += bytesOf(view); });
     bytes += _neighbors.bytes();
-    bytes += bytesOf(_radius) + bytesOf(_x_built) + bytesOf(_h_built) + bytesOf(_halo.source) +
-             bytesOf(_halo.image);
+    bytes += bytesOf(_x_built) + bytesOf(_h_built) + bytesOf(_halo.source) + bytesOf(_halo.image);
     return bytes;
 }
 

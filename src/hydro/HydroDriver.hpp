@@ -115,8 +115,11 @@ public:
         ExecSpace().fence();
     }
 
-    //! Neighbour-search radius per particle of the current list (locals and ghosts).
-    const ScalarView<>& searchRadius() const { return _radius; }
+    //! Search radius per unit h: the support 2h widened by the skin.
+    double searchFactor() const { return 2.0 * (1.0 + _skin); }
+    //! h of the locals when the current list was built: their search radii are searchFactor()
+    //! times these.
+    const ScalarView<>& listSmoothingLengths() const { return _h_built; }
 
     //! Halo width and neighbour-search radius of the current h: 2 max(h) (1 + skin).
     double searchWidth() const;
@@ -139,13 +142,10 @@ public:
     //! Collective.
     void restore(const io::ParticleData& share, const std::string& source);
     //! Bytes this driver keeps allocated: every particle field (locals and ghosts), the
-    //! neighbour list and the search bookkeeping (radii, positions at the last build).
+    //! neighbour list and the search bookkeeping (positions and h at the last build).
     std::size_t residentBytes() const;
 
 private:
-    // Search radius per unit h: the support 2h widened by the skin.
-    double searchFactor() const { return 2.0 * (1.0 + _skin); }
-
     Box<Dim> _box;
     ParticleSet<Dim> _particles;
     double _skin;
@@ -159,7 +159,6 @@ private:
     std::size_t _ghost_rows_received = 0;
     std::size_t _ghost_rows_full = 0;
     NeighborList<Dim> _neighbors;
-    ScalarView<> _radius;
     VectorView<Dim> _x_built;
     ScalarView<> _h_built; // h when the list was built: its radii are 2 h (1 + skin)
     double _displacement = 0.0;

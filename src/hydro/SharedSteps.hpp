@@ -31,8 +31,8 @@ int wakeUpInactive(HydroDriver<Dim>& driver, const IndexView<>& rows, const Time
     pass.tick = line.tick();
     pass.ti_now = ti_now;
     pass.v = p.v;
-    pass.c = p.scalar(Field::SoundSpeed);
-    pass.signal = p.scalar(Field::SignalVelocity);
+    pass.c = p.single(Field::SoundSpeed);
+    pass.signal = p.single(Field::SignalVelocity);
     pass.step_begin = p.integer(Field::StepBegin);
     pass.step_end = p.integer(Field::StepEnd);
     pass.acceleration = p.vector(Field::Acceleration);
@@ -51,8 +51,8 @@ int wakeUpInactive(HydroDriver<Dim>& driver, const IndexView<>& rows, const Time
 template <int Dim>
 void predictDensityAndH(HydroDriver<Dim>& driver, const IndexView<>& all, double dt) {
     auto& p = driver.particles();
-    const auto rho = p.scalar(Field::Density);
-    const auto div = p.scalar(Field::VelocityDivergence);
+    const auto rho = p.single(Field::Density);
+    const auto div = p.single(Field::VelocityDivergence);
     const auto h = p.h;
     forEachIndex(
         "billow::Prediction::densityAndH", all, KOKKOS_LAMBDA(const Index i) {

@@ -33,11 +33,12 @@ namespace Impl {
 //! distance particles moved since the list was built.
 template <int Dim>
 void setHLimits(const HydroDriver<Dim>& driver, const ScalarView<>& h_limit) {
-    const auto radius = driver.searchRadius();
+    const auto h_built = driver.listSmoothingLengths();
+    const double factor = driver.searchFactor();
     const double margin = 2.0 * driver.displacement();
     Kokkos::parallel_for(
         "billow::SmoothingLength::limit", Kokkos::RangePolicy<ExecSpace>(0, h_limit.extent(0)),
-        KOKKOS_LAMBDA(const Index i) { h_limit(i) = 0.5 * (radius(i) - margin); });
+        KOKKOS_LAMBDA(const Index i) { h_limit(i) = 0.5 * (factor * h_built(i) - margin); });
 }
 
 //! rows(a(k)) followed by rows(b(k)), ascending within each part.

@@ -270,8 +270,8 @@ public:
         const auto q = p.scalar(_scheme.thermalField());
         const auto q_kick = p.scalar(Field::KickThermal);
         const auto q_dot = p.scalar(Field::ThermalRate);
-        const auto div = p.scalar(Field::VelocityDivergence);
-        const auto div_previous = p.scalar(Field::PreviousDivergence);
+        const auto div = p.single(Field::VelocityDivergence);
+        const auto div_previous = p.single(Field::PreviousDivergence);
         forEachIndex(
             "billow::KickDriftKick::openingKick", rows, KOKKOS_LAMBDA(const Index i) {
                 step_begin(i) = ti_now;

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace {
 
@@ -90,17 +91,18 @@ void checkFreeStreaming(int cells, double n_ngb) {
             scheme.thermodynamics(driver, all);
         }
         const auto rho = Kokkos::create_mirror_view_and_copy(
-            Kokkos::HostSpace(), driver.particles().scalar(Field::Density));
+            Kokkos::HostSpace(), driver.particles().single(Field::Density));
         const auto P = Kokkos::create_mirror_view_and_copy(
-            Kokkos::HostSpace(), driver.particles().scalar(Field::Pressure));
+            Kokkos::HostSpace(), driver.particles().single(Field::Pressure));
         const auto hs =
             Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), driver.particles().h);
         for (Index i = 0; i < driver.particles().nLocal(); ++i) {
             // Round-off only: positions carry ~1e-16 relative error after drifting and wrapping,
-            // and every particle solves the same h equation.
+            // and every particle solves the same h equation; rho is stored in float (2^-24).
             ASSERT_NEAR(hs(i), h, 1e-10 * h) << "step " << step << " i " << i;
-            ASSERT_NEAR(rho(i), expected, 1e-9 * expected) << "step " << step << " i " << i;
-            ASSERT_NEAR(P(i), 2.0 / 3.0 * rho(i) * 1.5, 1e-12 * expected);
+            const double rho_tol = 1e-9 + 0.5 * std::numeric_limits<float>::epsilon();
+            ASSERT_NEAR(rho(i), expected, rho_tol * expected) << "step " << step << " i " << i;
+            ASSERT_NEAR(P(i), 2.0 / 3.0 * rho(i) * 1.5, rho_tol * expected); // P in float too
         }
     }
     const auto totals = driver.totals();

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace {
@@ -70,14 +71,15 @@ void checkLinearFields(int cells, double n_ngb, const std::string& limiter) {
     {
         auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.x);
         auto rho =
-            Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.scalar(Field::Density));
-        auto P = Kokkos::create_mirror_view(p.scalar(Field::Pressure));
-        auto c = Kokkos::create_mirror_view(p.scalar(Field::SoundSpeed));
+            Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.single(Field::Density));
+        auto P = Kokkos::create_mirror_view(p.single(Field::Pressure));
+        auto c = Kokkos::create_mirror_view(p.single(Field::SoundSpeed));
         auto v = Kokkos::create_mirror_view(p.v);
         for (Index i = 0; i < n; ++i) {
-            P(i) = 3.0;
+            double P_i = 3.0; // in double, then stored (rounded once) in float
             for (int b = 0; b < Dim; ++b)
-                P(i) += g_P[b] * x(i, b);
+                P_i += g_P[b] * x(i, b);
+            P(i) = static_cast<float>(P_i);
             c(i) = std::sqrt(5.0 / 3.0 * P(i) / rho(i));
             for (int a = 0; a < Dim; ++a) {
                 v(i, a) = 0.1 * a;
@@ -85,8 +87,8 @@ void checkLinearFields(int cells, double n_ngb, const std::string& limiter) {
                     v(i, a) += G[a][b] * x(i, b);
             }
         }
-        Kokkos::deep_copy(p.scalar(Field::Pressure), P);
-        Kokkos::deep_copy(p.scalar(Field::SoundSpeed), c);
+        Kokkos::deep_copy(p.single(Field::Pressure), P);
+        Kokkos::deep_copy(p.single(Field::SoundSpeed), c);
         Kokkos::deep_copy(p.v, v);
     }
     // Every particle evaluated now with a step of 4 ticks of a unit segment: the flux pass
@@ -104,9 +106,9 @@ void checkLinearFields(int cells, double n_ngb, const std::string& limiter) {
     const auto host = [](const auto& view) {
         return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), view);
     };
-    const auto grad_P = host(p.vector(Field::PressureGradient));
-    const auto grad_v = host(p.tensor(Field::VelocityGradient));
-    const auto condition = host(p.scalar(Field::ConditionNumber));
+    const auto grad_P = host(p.singleVector(Field::PressureGradient));
+    const auto grad_v = host(p.singleTensor(Field::VelocityGradient));
+    const auto condition = host(p.single(Field::ConditionNumber));
     const auto a = host(p.vector(Field::Acceleration));
     const auto e_dot = host(p.scalar(Field::ThermalRate));
     const auto m = host(p.m);
@@ -124,8 +126,11 @@ void checkLinearFields(int cells, double n_ngb, const std::string& limiter) {
         if (!(condition(i) <= config.mfm.condition_danger))
             continue;
         ++checked;
-        // Exact up to the round-off of inverting E_i (amplified by its condition number).
-        const double tol = 1e-12 * condition(i);
+        // Exact up to round-off, amplified by E_i's condition number. B_i, the gradients and P
+        // are stored in float (FieldKind::Single), 2^-24 relative each: B_i's and the output's
+        // on gradients of order 1, and P's (|P| < 4) through differences over ~1/cells.
+        const double eps = std::numeric_limits<float>::epsilon();
+        const double tol = condition(i) * eps * (4.0 + 4.0 * 4.0 * cells);
         for (int b = 0; b < Dim; ++b) {
             EXPECT_NEAR(grad_P(i, b), g_P[b], tol) << "particle " << i;
             for (int c = 0; c < Dim; ++c)

@@ -24,7 +24,8 @@ std::string logicErrorOf(const Call& call) {
 }
 
 // view(i) = 1 + i for the first n rows (a device lambda may not sit in a TEST body for nvcc).
-void fillOnePlusIndex(const ScalarView<>& view, Index n) {
+template <class View>
+void fillOnePlusIndex(const View& view, Index n) {
     Kokkos::parallel_for(
         "billow::test::fillOnePlusIndex", Kokkos::RangePolicy<ExecSpace>(0, n),
         KOKKOS_LAMBDA(const Index i) { view(i) = 1.0 + i; });
@@ -71,15 +72,15 @@ TEST(Halo, OnlyGhostFieldsHaveGhostRows) {
                                     Field::Density | Field::Acceleration, Field::Density);
     EXPECT_TRUE(p.ghostFields().has(kCoreFields | Field::Density));
     EXPECT_FALSE(p.ghostFields().has(Field::Acceleration));
-    fillOnePlusIndex(p.scalar(Field::Density), p.nLocal());
+    fillOnePlusIndex(p.single(Field::Density), p.nLocal());
     const Box<2> box{{{4.0, 4.0}}, true};
     const auto plan = buildHaloPlan(p, box, 0.5);
     ASSERT_GT(plan.n_ghost, 0);
     updateGhosts(p, box, plan, kCoreFields | Field::Density);
-    ASSERT_GE(p.scalar(Field::Density).extent(0), static_cast<std::size_t>(p.nTotal()));
+    ASSERT_GE(p.single(Field::Density).extent(0), static_cast<std::size_t>(p.nTotal()));
     EXPECT_EQ(p.vector(Field::Acceleration).extent(0), static_cast<std::size_t>(p.nLocal()));
     const auto rho_host =
-        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.scalar(Field::Density));
+        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.single(Field::Density));
     const auto source = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.source);
     for (Index g = 0; g < plan.n_ghost; ++g)
         EXPECT_EQ(rho_host(p.nLocal() + g), 1.0 + source(g)) << "ghost " << g;

@@ -171,11 +171,16 @@ using Quintic = kernels::SmoothingKernel<kernels::QuinticSplineDef, 3>;
 using Cubic = kernels::SmoothingKernel<kernels::CubicSplineDef, 3>;
 using HostScalars = Kokkos::View<double*, Kokkos::HostSpace>;
 using HostVectors = Kokkos::View<double* [3], Kokkos::HostSpace>;
-using HostTensors = Kokkos::View<double* [3][3], Kokkos::HostSpace>;
 using HostInts = Kokkos::View<int*, Kokkos::HostSpace>;
+// The fields the particle store holds in float (FieldKind::Single and its vector and tensor).
+using HostSingleVectors = Kokkos::View<float* [3], Kokkos::HostSpace>;
+using HostSingleTensors = Kokkos::View<float* [3][3], Kokkos::HostSpace>;
 
-HostScalars filled(const std::string& name, const double a, const double b, const double c) {
-    HostScalars s(name, 3);
+//! Three particles' values of one field, held as `T`.
+template <class T = double>
+Kokkos::View<T*, Kokkos::HostSpace> filled(const std::string& name, const double a, const double b,
+                                           const double c) {
+    Kokkos::View<T*, Kokkos::HostSpace> s(name, 3);
     s(0) = a;
     s(1) = b;
     s(2) = c;
@@ -221,9 +226,9 @@ kernels::SphDensityPass<K, true, Kokkos::HostSpace> densityPass() {
     pass.m = filled("m", 1.0, 1.3, 0.7);
     pass.v = velocities();
     pass.u = filled("u", 2.0, 3.0, 1.5);
-    pass.div_previous = filled("div_previous", -0.1, 0.2, -0.3);
+    pass.div_previous = filled<float>("div_previous", -0.1, 0.2, -0.3);
     pass.h = filled("h", 0.5, 0.5, 0.5);
-    pass.c = filled("c", 1.0, 1.2, 0.9);
+    pass.c = filled<float>("c", 1.0, 1.2, 0.9);
     return pass;
 }
 
@@ -272,15 +277,15 @@ void expectForceLanesThatDoNotCountAddNothing() {
     kernels::SphForcePass<K, true, Kokkos::HostSpace> pass;
     pass.m = filled("m", 1.0, 1.3, 0.7);
     pass.h = filled("h", 0.5, 0.3, 0.7);
-    pass.rho = filled("rho", 1.0, 1.1, 0.9);
-    pass.P = filled("P", 2.5, 2.0, 3.0);
-    pass.omega = filled("omega", 1.0, 0.98, 1.02);
-    pass.c = filled("c", 1.0, 1.2, 0.9);
-    pass.alpha = filled("alpha", 0.5, 0.1, 1.0);
-    pass.balsara = filled("balsara", 0.9, 0.2, 1.0);
+    pass.rho = filled<float>("rho", 1.0, 1.1, 0.9);
+    pass.P = filled<float>("P", 2.5, 2.0, 3.0);
+    pass.omega = filled<float>("omega", 1.0, 0.98, 1.02);
+    pass.c = filled<float>("c", 1.0, 1.2, 0.9);
+    pass.alpha = filled<float>("alpha", 0.5, 0.1, 1.0);
+    pass.balsara = filled<float>("balsara", 0.9, 0.2, 1.0);
     pass.v = velocities();
     pass.u = filled("u", 2.0, 3.0, 1.5);
-    pass.alpha_c = filled("alpha_c", 0.1, 0.3, 0.0);
+    pass.alpha_c = filled<float>("alpha_c", 0.1, 0.3, 0.0);
     pass.step_begin = HostInts("step_begin", 3);
     pass.step_end = HostInts("step_end", 3);
     for (int k = 0; k < 3; ++k)
@@ -313,12 +318,12 @@ TEST(PairLanes, ForceLanesOutsideBothSupportsOrAtZeroDistanceAddNothing) {
 TEST(PairLanes, LimiterLanesOutsideTheSupportOrAtZeroDistanceLeaveTheExtremes) {
     kernels::MfmLimiterPass<Kernel, Kokkos::HostSpace> pass;
     pass.h = filled("h", 0.5, 0.5, 0.5);
-    pass.rho = filled("rho", 1.0, 1.1, 0.5);
-    pass.P = filled("P", 2.5, 2.0, 9.0);
+    pass.rho = filled<float>("rho", 1.0, 1.1, 0.5);
+    pass.P = filled<float>("P", 2.5, 2.0, 9.0);
     pass.v = velocities();
-    pass.grad_rho = HostVectors("grad_rho", 3);
-    pass.grad_P = HostVectors("grad_P", 3);
-    pass.grad_v = HostTensors("grad_v", 3);
+    pass.grad_rho = HostSingleVectors("grad_rho", 3);
+    pass.grad_P = HostSingleVectors("grad_P", 3);
+    pass.grad_v = HostSingleTensors("grad_v", 3);
     for (int d = 0; d < 3; ++d)
         pass.grad_rho(0, d) = 0.1 * (d + 1);
     decltype(pass)::Accumulator a;
@@ -357,8 +362,8 @@ TEST(PairLanes, MfmVolumeAndGradientLanesBeyondTheSupportAddNothing) {
 
     kernels::MfmGradientPass<Kernel, Kokkos::HostSpace> gradient;
     gradient.h = h;
-    gradient.rho = filled("rho", 1.0, 1.1, 0.9);
-    gradient.P = filled("P", 2.5, 2.0, 3.0);
+    gradient.rho = filled<float>("rho", 1.0, 1.1, 0.9);
+    gradient.P = filled<float>("P", 2.5, 2.0, 3.0);
     gradient.v = velocities();
     decltype(gradient)::Accumulator g;
     gradient.begin(0, g);
@@ -385,13 +390,13 @@ fluxPass() {
     f.params.gizmo_limiter = Pairwise;
     f.m = filled("m", 1.0, 1.3, 0.7);
     f.h = filled("h", 0.5, 0.4, 0.7);
-    f.rho = filled("rho", 1.0, 1.1, 0.9);
-    f.P = filled("P", 2.5, 2.0, 3.0);
+    f.rho = filled<float>("rho", 1.0, 1.1, 0.9);
+    f.P = filled<float>("P", 2.5, 2.0, 3.0);
     f.v = velocities();
-    f.grad_rho = HostVectors("grad_rho", 3);
-    f.grad_P = HostVectors("grad_P", 3);
-    f.B = HostTensors("B", 3);
-    f.grad_v = HostTensors("grad_v", 3);
+    f.grad_rho = HostSingleVectors("grad_rho", 3);
+    f.grad_P = HostSingleVectors("grad_P", 3);
+    f.B = HostSingleTensors("B", 3);
+    f.grad_v = HostSingleTensors("grad_v", 3);
     for (int k = 0; k < 3; ++k)
         for (int d = 0; d < 3; ++d) {
             f.grad_rho(k, d) = 0.2 * (d + 1) - 0.1 * k;
@@ -404,7 +409,7 @@ fluxPass() {
     f.id = Kokkos::View<std::int64_t*, Kokkos::HostSpace>("id", 3);
     for (int k = 0; k < 3; ++k)
         f.id(k) = 10 - 3 * k; // i = 0 has the highest ID: it is b of its pairs
-    pass.c = filled("c", 1.0, 1.2, 0.9);
+    pass.c = filled<float>("c", 1.0, 1.2, 0.9);
     pass.step_begin = HostInts("step_begin", 3);
     pass.step_end = HostInts("step_end", 3);
     for (int k = 0; k < 3; ++k)

@@ -112,9 +112,9 @@ public:
             pass.m = p.m;
             pass.h = p.h;
             pass.iteration = state.forPass<dim>(p.h);
-            pass.rho = p.scalar(Field::Density);
-            pass.condition = p.scalar(Field::ConditionNumber);
-            pass.B = p.tensor(Field::GradientMatrix);
+            pass.rho = p.single(Field::Density);
+            pass.condition = p.single(Field::ConditionNumber);
+            pass.B = p.singleTensor(Field::GradientMatrix);
             return pass;
         };
         solveSmoothingLengths(driver, rows, make_pass, FieldMask(), _max_iterations,
@@ -124,9 +124,9 @@ public:
     //! u = e - v^2 / 2 (floored at energy_floor e), P and c of `rows`.
     void thermodynamics(HydroDriver<dim>& driver, const IndexView<>& rows) const {
         auto& p = driver.particles();
-        const auto rho = p.scalar(Field::Density);
-        const auto P = p.scalar(Field::Pressure);
-        const auto c = p.scalar(Field::SoundSpeed);
+        const auto rho = p.single(Field::Density);
+        const auto P = p.single(Field::Pressure);
+        const auto c = p.single(Field::SoundSpeed);
         const auto u = p.scalar(Field::InternalEnergy);
         const auto e = p.scalar(Field::TotalEnergy);
         const auto v = p.v;
@@ -160,14 +160,14 @@ public:
         kernels::MfmGradientPass<Kernel, MemSpace> pass;
         pass.m = p.m;
         pass.h = p.h;
-        pass.rho = p.scalar(Field::Density);
-        pass.P = p.scalar(Field::Pressure);
+        pass.rho = p.single(Field::Density);
+        pass.P = p.single(Field::Pressure);
         pass.v = p.v;
-        pass.B = p.tensor(Field::GradientMatrix);
-        pass.grad_rho = p.vector(Field::DensityGradient);
-        pass.grad_P = p.vector(Field::PressureGradient);
-        pass.grad_v = p.tensor(Field::VelocityGradient);
-        pass.div = p.scalar(Field::VelocityDivergence);
+        pass.B = p.singleTensor(Field::GradientMatrix);
+        pass.grad_rho = p.singleVector(Field::DensityGradient);
+        pass.grad_P = p.singleVector(Field::PressureGradient);
+        pass.grad_v = p.singleTensor(Field::VelocityGradient);
+        pass.div = p.single(Field::VelocityDivergence);
         driver.pass("billow::Mfm::gradients", kGradientGhosts, pass, rows);
     }
 
@@ -177,13 +177,13 @@ public:
         kernels::MfmLimiterPass<Kernel, MemSpace> pass;
         pass.params = _params;
         pass.h = p.h;
-        pass.rho = p.scalar(Field::Density);
-        pass.P = p.scalar(Field::Pressure);
+        pass.rho = p.single(Field::Density);
+        pass.P = p.single(Field::Pressure);
         pass.v = p.v;
-        pass.condition = p.scalar(Field::ConditionNumber);
-        pass.grad_rho = p.vector(Field::DensityGradient);
-        pass.grad_P = p.vector(Field::PressureGradient);
-        pass.grad_v = p.tensor(Field::VelocityGradient);
+        pass.condition = p.single(Field::ConditionNumber);
+        pass.grad_rho = p.singleVector(Field::DensityGradient);
+        pass.grad_P = p.singleVector(Field::PressureGradient);
+        pass.grad_v = p.singleTensor(Field::VelocityGradient);
         driver.pass("billow::Mfm::limiter", kLimiterGhosts, pass, rows);
     }
 
@@ -205,12 +205,12 @@ public:
         pass.face = face<Pairwise>(p);
         pass.tick = line.tick();
         pass.evaluation = _evaluation;
-        pass.c = p.scalar(Field::SoundSpeed);
+        pass.c = p.single(Field::SoundSpeed);
         pass.step_begin = p.integer(Field::StepBegin);
         pass.step_end = p.integer(Field::StepEnd);
         pass.acceleration = p.vector(Field::Acceleration);
         pass.rate = p.scalar(Field::ThermalRate);
-        pass.signal = p.scalar(Field::SignalVelocity);
+        pass.signal = p.single(Field::SignalVelocity);
         pass.dt_limit = p.scalar(Field::TimeStepLimit);
         pass.evaluated_at = p.integer(Field::EvaluatedAt);
         pass.evaluated_step = p.integer(Field::EvaluatedStep);
@@ -299,13 +299,13 @@ public:
         f.params = _params;
         f.m = p.m;
         f.h = p.h;
-        f.rho = p.scalar(Field::Density);
-        f.P = p.scalar(Field::Pressure);
+        f.rho = p.single(Field::Density);
+        f.P = p.single(Field::Pressure);
         f.v = p.v;
-        f.grad_rho = p.vector(Field::DensityGradient);
-        f.grad_P = p.vector(Field::PressureGradient);
-        f.B = p.tensor(Field::GradientMatrix);
-        f.grad_v = p.tensor(Field::VelocityGradient);
+        f.grad_rho = p.singleVector(Field::DensityGradient);
+        f.grad_P = p.singleVector(Field::PressureGradient);
+        f.B = p.singleTensor(Field::GradientMatrix);
+        f.grad_v = p.singleTensor(Field::VelocityGradient);
         f.id = p.id;
         return f;
     }

@@ -81,7 +81,7 @@ public:
         if (Conduction)
             f = f | Field::ConductivityAlpha;
         if (Viscosity)
-            f = f | Field::VelocityGradient | Field::DiffusionTimeStep;
+            f = f | Field::ViscousVelocityGradient | Field::DiffusionTimeStep;
         return f;
     }
     //! Fields the passes read from neighbours, which alone need ghost rows.
@@ -92,9 +92,9 @@ public:
     //! Sets the switches' initial values, and the entropic function from u once rho is known.
     void initialise(HydroDriver<dim>& driver) {
         auto& p = driver.particles();
-        Kokkos::deep_copy(p.scalar(Field::ViscosityAlpha), _params.alpha);
+        Kokkos::deep_copy(p.single(Field::ViscosityAlpha), _params.alpha);
         if constexpr (Conduction)
-            Kokkos::deep_copy(p.scalar(Field::ConductivityAlpha), _params.alpha_c);
+            Kokkos::deep_copy(p.single(Field::ConductivityAlpha), _params.alpha_c);
         const IndexView<> all = allIndices("billow::Sph::all", p.nLocal());
         // The first density pass sees u: the deck and ICs give energies, not entropies.
         const bool entropy = _params.entropy;
@@ -104,7 +104,7 @@ public:
         if (entropy) {
             const auto A = p.scalar(Field::Entropy);
             const auto u = p.scalar(Field::InternalEnergy);
-            const auto rho = p.scalar(Field::Density);
+            const auto rho = p.single(Field::Density);
             const auto eos = _params.eos;
             forEachIndex(
                 "billow::Sph::entropyFromEnergy", all,
@@ -129,20 +129,20 @@ public:
             pass.v = p.v;
             if constexpr (Conduction)
                 pass.u = p.scalar(Field::InternalEnergy);
-            pass.div_previous = p.scalar(Field::PreviousDivergence);
+            pass.div_previous = p.single(Field::PreviousDivergence);
             pass.thermal = p.scalar(thermalField());
             pass.h = p.h;
             pass.iteration = state.forPass<dim>(p.h);
             pass.step_begin = p.integer(Field::StepBegin);
-            pass.c = p.scalar(Field::SoundSpeed);
-            pass.rho = p.scalar(Field::Density);
-            pass.omega = p.scalar(Field::Omega);
-            pass.div = p.scalar(Field::VelocityDivergence);
-            pass.curl = p.scalar(Field::VelocityCurl);
-            pass.balsara = p.scalar(Field::BalsaraSwitch);
-            pass.alpha = p.scalar(Field::ViscosityAlpha);
+            pass.c = p.single(Field::SoundSpeed);
+            pass.rho = p.single(Field::Density);
+            pass.omega = p.single(Field::Omega);
+            pass.div = p.single(Field::VelocityDivergence);
+            pass.curl = p.single(Field::VelocityCurl);
+            pass.balsara = p.single(Field::BalsaraSwitch);
+            pass.alpha = p.single(Field::ViscosityAlpha);
             if constexpr (Conduction)
-                pass.alpha_c = p.scalar(Field::ConductivityAlpha);
+                pass.alpha_c = p.single(Field::ConductivityAlpha);
             return pass;
         };
         solveSmoothingLengths(driver, rows, make_pass, kDensityGhosts, _max_iterations,
@@ -152,9 +152,9 @@ public:
     //! P, c and u of `rows` from the thermal variable and rho.
     void thermodynamics(HydroDriver<dim>& driver, const IndexView<>& rows) const {
         auto& p = driver.particles();
-        const auto rho = p.scalar(Field::Density);
-        const auto P = p.scalar(Field::Pressure);
-        const auto c = p.scalar(Field::SoundSpeed);
+        const auto rho = p.single(Field::Density);
+        const auto P = p.single(Field::Pressure);
+        const auto c = p.single(Field::SoundSpeed);
         const auto u = p.scalar(Field::InternalEnergy);
         const auto q = p.scalar(thermalField());
         const auto eos = _params.eos;
@@ -178,8 +178,8 @@ public:
             gradient.m = p.m;
             gradient.v = p.v;
             gradient.h = p.h;
-            gradient.rho = p.scalar(Field::Density);
-            gradient.grad_v = p.tensor(Field::VelocityGradient);
+            gradient.rho = p.single(Field::Density);
+            gradient.grad_v = p.tensor(Field::ViscousVelocityGradient);
             driver.pass("billow::Sph::velocityGradient", FieldBit::Mass | FieldBit::Velocity,
                         gradient, rows);
         }
@@ -188,26 +188,26 @@ public:
         pass.tick = line.tick();
         pass.m = p.m;
         pass.h = p.h;
-        pass.rho = p.scalar(Field::Density);
-        pass.P = p.scalar(Field::Pressure);
-        pass.omega = p.scalar(Field::Omega);
-        pass.c = p.scalar(Field::SoundSpeed);
-        pass.alpha = p.scalar(Field::ViscosityAlpha);
-        pass.balsara = p.scalar(Field::BalsaraSwitch);
+        pass.rho = p.single(Field::Density);
+        pass.P = p.single(Field::Pressure);
+        pass.omega = p.single(Field::Omega);
+        pass.c = p.single(Field::SoundSpeed);
+        pass.alpha = p.single(Field::ViscosityAlpha);
+        pass.balsara = p.single(Field::BalsaraSwitch);
         pass.v = p.v;
         if constexpr (Conduction) {
             pass.u = p.scalar(Field::InternalEnergy);
-            pass.alpha_c = p.scalar(Field::ConductivityAlpha);
+            pass.alpha_c = p.single(Field::ConductivityAlpha);
         }
         if constexpr (Viscosity) {
-            pass.grad_v = p.tensor(Field::VelocityGradient);
+            pass.grad_v = p.tensor(Field::ViscousVelocityGradient);
             pass.dt_diffusion = p.scalar(Field::DiffusionTimeStep);
         }
         pass.step_begin = p.integer(Field::StepBegin);
         pass.step_end = p.integer(Field::StepEnd);
         pass.acceleration = p.vector(Field::Acceleration);
         pass.rate = p.scalar(Field::ThermalRate);
-        pass.signal = p.scalar(Field::SignalVelocity);
+        pass.signal = p.single(Field::SignalVelocity);
         pass.dt_limit = p.scalar(Field::TimeStepLimit);
         driver.pass("billow::Sph::force", kForceGhosts, pass, rows);
     }
@@ -251,7 +251,7 @@ private:
         Field::Pressure | Field::Omega | Field::SoundSpeed | Field::ViscosityAlpha |
         Field::BalsaraSwitch | Field::StepBegin | Field::StepEnd |
         (Conduction ? Field::InternalEnergy | Field::ConductivityAlpha : FieldMask()) |
-        (Viscosity ? FieldMask(Field::VelocityGradient) : FieldMask());
+        (Viscosity ? FieldMask(Field::ViscousVelocityGradient) : FieldMask());
 
     kernels::SphParams _params;
     int _max_iterations;
