@@ -11,9 +11,12 @@
 
 namespace billow::kernels {
 
-//! Gather pass over the inactive particles j (rows) and their neighbours i. An active i is one
-//! whose new step began now (step_begin == ti_now). A woken j ends its step at the end of the
-//! shortest waking neighbour's step, and its opening half kick is corrected to that length.
+//! Gather pass over the inactive particles j (rows) and their neighbours i within either
+//! support, r < support max(h_i, h_j), as the force pass' pairs: a listed pair beyond both (in
+//! the list's skin) wakes nothing, so the result does not depend on the skin or the list's
+//! form. An active i is one whose new step began now (step_begin == ti_now). A woken j ends its
+//! step at the end of the shortest waking neighbour's step, and its opening half kick is corrected
+//! to that length.
 template <int Dim, class Mem>
 struct WakeUpPass {
     using Scalars = Kokkos::View<double*, Mem>;
@@ -25,9 +28,11 @@ struct WakeUpPass {
     double step_ratio;                   //!< largest allowed step ratio between neighbours
     double beta;                         //!< signal-velocity factor (eq. 2.13)
     double tick;                         //!< seconds per integer time unit
+    double support;                      //!< the kernel's support per unit h
     bool correct_kicks;                  //!< redo the woken particle's opening half kick
     int ti_now;                          //!< current integer time
     Vectors v;                           //!< velocities (locals and ghosts)
+    Scalars h;                           //!< smoothing lengths (locals and ghosts)
     Singles c;                           //!< sound speeds (locals and ghosts)
     Singles signal;                      //!< the inactive particle's own signal velocity (locals)
     Ints step_begin;                     //!< locals and ghosts
@@ -41,6 +46,7 @@ struct WakeUpPass {
         int wake_step;     //!< new step length of j, or 0
         double vj[Dim];    //!< v_j
         double c_j, sig_j; //!< j's sound and signal speeds
+        double h_j;        //!< j's smoothing length
         int own_step;      //!< j's current step length
     };
 
@@ -51,6 +57,7 @@ struct WakeUpPass {
             a.vj[d] = v(j, d);
         a.c_j = c(j);
         a.sig_j = signal(j);
+        a.h_j = h(j);
         a.own_step = step_end(j) - step_begin(j);
     }
 
@@ -61,6 +68,9 @@ struct WakeUpPass {
         // r2, not r: most neighbours are inactive, and a test of r let GCC take the square
         // root ahead of the step test on every pair (-fno-trapping-math; 3.4 x the time).
         if (step_begin(i) != ti_now || !(pair.r2 > 0.0))
+            return;
+        const double H = support * (h(i) > a.h_j ? h(i) : a.h_j);
+        if (!(pair.r2 < H * H))
             return;
         const int step_i = step_end(i) - step_begin(i);
         double w = 0.0;

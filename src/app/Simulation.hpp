@@ -43,9 +43,7 @@ public:
           _driver(makeBox(config, ics),
                   makeParticles(config, _scheme.fields(), Scheme::ghostFields(), ics),
                   config.hydro.search_skin, Scheme::criterion, Communicator::world(),
-                  config.parallel.imbalance,
-                  config.hydro.neighbour_list == "bits" ? NeighborStorage::Bits
-                                                        : NeighborStorage::Indices),
+                  config.parallel.imbalance, neighborStorage(config.hydro.neighbour_list)),
           _integrator(_scheme, _driver, config.time) {
         checkSearchWidth();
         if (config.analysis.khi)
@@ -72,6 +70,13 @@ private:
             box.length[d] = ics.box[d];
         box.periodic = config.scene.periodic;
         return box;
+    }
+
+    //! The list's form named by hydro.neighbour_list (validated by io::HydroParams).
+    static NeighborStorage neighborStorage(const std::string& name) {
+        if (name == "bits")
+            return NeighborStorage::Bits;
+        return name == "cells" ? NeighborStorage::Cells : NeighborStorage::Indices;
     }
 
     static ParticleSet<Dim> makeParticles(const io::RunConfig& config, FieldMask fields,

@@ -215,7 +215,8 @@ void HydroDriver<Dim>::rebuildNeighbors(bool reorder) {
     const Index total = _particles.nTotal();
     _neighbors = {}; // freed before the new list is built, which needs as much again
     {
-        // Held for the build only: afterwards a local's radius is factor h_built.
+        // Held for the build only (a Cells list keeps it): afterwards a local's radius is
+        // factor h_built.
         ScalarView<> radius("billow::HydroDriver::radius", total);
         Impl::searchRadius<Dim>(_particles.h, radius, total, factor);
         _neighbors = buildNeighborList<Dim>(_particles.x, radius, n, total, grid, _criterion,
@@ -232,14 +233,15 @@ template <int Dim>
 void HydroDriver<Dim>::distribute() {
     ScopedRegion region("billow::HydroDriver::distribute");
     const Index n = _particles.nLocal();
-    // Each particle weighs 1 + its pairs in the last list: the work of the passes.
+    // Each particle weighs 1 + its pairs in the last list (a Cells list: the candidates it
+    // tests): the work of the passes.
     ScalarView<> weight("billow::HydroDriver::weight", n);
     const bool listed = _neighbors.n_query == n && n > 0;
     const auto list = _neighbors;
     Kokkos::parallel_for(
         "billow::HydroDriver::weight", Kokkos::RangePolicy<ExecSpace>(0, n),
         KOKKOS_LAMBDA(const Index i) {
-            weight(i) = 1.0 + (listed ? double(listedCount(list, i)) : 0.0);
+            weight(i) = 1.0 + (listed ? double(rowWork(list, i)) : 0.0);
         });
     const auto work = deterministicSum<1>(
         "billow::HydroDriver::work", n,
@@ -382,14 +384,22 @@ void HydroDriver<Dim>::updateGhostsFor(FieldMask fields, const IndexView<>& rows
     // the stores are atomic, and the flags are the same whatever the order.
     Kokkos::View<int*, MemSpace> needed("billow::HydroDriver::neededGhosts", _halo.n_ghost);
     const auto list = _neighbors;
+    const auto x = _particles.x;
+    const bool cells = list.storage == NeighborStorage::Cells;
     const Index n_local = _particles.nLocal();
     Kokkos::parallel_for(
         "billow::HydroDriver::flagGhosts", Kokkos::RangePolicy<ExecSpace>(0, rows.extent(0)),
         KOKKOS_LAMBDA(const Index k) {
-            forEachListed(list, rows(k), [&](const Index j) {
+            const auto flag = [&](const Index j) {
                 if (j >= n_local)
                     Kokkos::atomic_exchange(&needed(j - n_local), 1);
-            });
+            };
+            // A Cells row at the ghosts' last positions could miss one that has come within
+            // reach since: all its candidates are flagged.
+            if (cells)
+                forEachStencilCandidate(list, rows(k), flag);
+            else
+                forEachListed(list, x, rows(k), flag);
         });
     ExecSpace().fence();
     const HaloSubset subset = haloSubset(_halo, needed);

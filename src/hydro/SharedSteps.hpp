@@ -11,16 +11,17 @@
 namespace billow {
 
 //! Fields the wake-up pass reads from neighbours.
-constexpr FieldMask kWakeUpGhosts =
-    FieldBit::Velocity | Field::SoundSpeed | Field::StepBegin | Field::StepEnd;
+constexpr FieldMask kWakeUpGhosts = FieldBit::Velocity | FieldBit::SmoothingLength |
+                                    Field::SoundSpeed | Field::StepBegin | Field::StepEnd;
 
 //! Wakes the inactive particles `rows` next to active ones with much faster signals or much
 //! shorter steps (eq. 2.21; `beta` is the scheme's signal-velocity factor); returns how many.
 //! With `correct_kicks` a woken particle's opening half kick is redone for its shorter step.
+//! `support`: the kernel's support per unit h, which bounds the pairs that count.
 template <int Dim>
 int wakeUpInactive(HydroDriver<Dim>& driver, const IndexView<>& rows, const TimeLine& line,
-                   int ti_now, double factor, double step_ratio, double beta, bool correct_kicks,
-                   const std::string& label) {
+                   int ti_now, double factor, double step_ratio, double beta, double support,
+                   bool correct_kicks, const std::string& label) {
     auto& p = driver.particles();
     Kokkos::View<int, MemSpace> woken("billow::WakeUp::woken");
     kernels::WakeUpPass<Dim, MemSpace> pass;
@@ -29,8 +30,10 @@ int wakeUpInactive(HydroDriver<Dim>& driver, const IndexView<>& rows, const Time
     pass.beta = beta;
     pass.correct_kicks = correct_kicks;
     pass.tick = line.tick();
+    pass.support = support;
     pass.ti_now = ti_now;
     pass.v = p.v;
+    pass.h = p.h;
     pass.c = p.single(Field::SoundSpeed);
     pass.signal = p.single(Field::SignalVelocity);
     pass.step_begin = p.integer(Field::StepBegin);

@@ -70,7 +70,7 @@ HydroParams HydroParams::read(Deck& deck) {
     p.search_skin = r.get("search_skin", p.search_skin);
     if (!(p.search_skin >= 0.0 && p.search_skin <= 1.0))
         r.fail("search_skin", "a number in [0, 1]");
-    p.neighbour_list = r.choice("neighbour_list", p.neighbour_list, {"indices", "bits"});
+    p.neighbour_list = r.choice("neighbour_list", p.neighbour_list, {"indices", "bits", "cells"});
     p.formulation = r.choice("formulation", p.formulation, {"entropy", "energy"});
     p.h_tolerance = r.get("h_tolerance", p.h_tolerance);
     if (!(p.h_tolerance > 0.0 && p.h_tolerance < 0.1))

@@ -27,7 +27,7 @@ struct HydroParams {
     std::string kernel = "wendland_c6";     //!< smoothing kernel
     double neighbours = 295.0;              //!< target neighbour number inside the support radius
     double search_skin = 0.1;               //!< relative margin on the neighbour-search radius
-    std::string neighbour_list = "indices"; //!< the list's form: indices | bits
+    std::string neighbour_list = "indices"; //!< the list's form: indices | bits | cells
     std::string formulation = "entropy";    //!< evolved thermal variable: entropy | energy
     double h_tolerance = 1e-4;              //!< relative tolerance on the neighbour number
     int h_max_iterations = 50;              //!< iterations of the h solver before it gives up

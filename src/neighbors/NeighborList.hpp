@@ -1,5 +1,5 @@
-//! \brief Full (gather-form) neighbour lists built from a cell sort, stored as indices or as
-//! one bit per stencil candidate.
+//! \brief Full (gather-form) neighbour lists built from a cell sort, stored as indices, as
+//! one bit per stencil candidate, or not at all (the candidates tested at each traversal).
 //!
 //! Every local particle i gets all j != i (locals and ghosts) that satisfy the criterion, in
 //! stencil cell order, then cell order (particle ID order within a cell): the same on every
@@ -10,6 +10,12 @@
 //! the memory of 32-bit indices; decoding it costs the pair loops time (docs/performance.md).
 //! NeighborStorage::Indices expands the bits into compressed rows of indices once per build.
 //! Both forms visit the same pairs in the same order, so a run gives the same bits with either.
+//! NeighborStorage::Cells keeps no rows: each traversal tests the stencil's candidates against
+//! the build's radii at the positions it is given, as SWIFT's cell pairs do. At the build's
+//! positions that is the same rows again; later it lists, in the same order, the pairs within
+//! the radii now, which include every pair within a support (the list's skin guarantees that
+//! for the stored forms too) and differ only by pairs outside both supports, where every pass
+//! adds +0.
 #pragma once
 
 #include "Macros.hpp"
@@ -17,8 +23,11 @@
 #include "core/Types.hpp"
 #include "neighbors/Bits.hpp"
 #include "neighbors/CellSort.hpp"
+#include "neighbors/StencilReach.hpp"
 
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -34,7 +43,8 @@ enum class NeighborCriterion {
 //! How a list keeps its rows (deck key hydro.neighbour_list).
 enum class NeighborStorage {
     Indices, //!< 32-bit indices in compressed rows: the faster pair loops on CPUs
-    Bits     //!< a bit per stencil candidate: a list of ~1/7 the bytes, slower pair loops
+    Bits,    //!< a bit per stencil candidate: a list of ~1/7 the bytes, slower pair loops
+    Cells    //!< no rows, candidates tested at each traversal: the least memory, the slowest
 };
 
 //! Neighbours of particles [0, n_query), in one of the two forms of NeighborStorage.
@@ -52,12 +62,16 @@ struct NeighborList {
     CellGrid<Dim> grid{}; //!< the grid of the build: where it wraps, pairs are nearest images
 
     // Bits: row i is bits [0, 64 (row_words(i+1) - row_words(i))) of words from row_words(i)
-    // on; bit t is set when the t-th candidate of its stencil is a neighbour.
+    // on; bit t is set when the t-th candidate of its stencil is a neighbour. Cells: the
+    // candidates of row i's stencil that meet `criterion` with `radius` (Impl::CellCursor).
     Kokkos::View<Index*, Mem> cell_offsets;    //!< cell c: places [cell_offsets(c), (c+1))
     Kokkos::View<Index*, Mem> sorted;          //!< the particle at each place of the cell order
     Kokkos::View<int*, Mem> row_cell;          //!< cell of row i at the build
     Kokkos::View<std::size_t*, Mem> row_words; //!< size n_query+1
     Kokkos::View<std::uint64_t*, Mem> words;   //!< the rows' bits
+    Kokkos::View<double*, Mem> radius;         //!< Cells: the build's radius of each particle
+    double max_radius = 0.0;                   //!< Cells: the largest of them
+    NeighborCriterion criterion = NeighborCriterion::Gather; //!< Cells: the build's criterion
 
     //! Number of stored pairs.
     std::size_t pairs() const { return n_pairs; }
@@ -66,7 +80,7 @@ struct NeighborList {
         return offsets.span() * sizeof(std::size_t) + neighbors.span() * sizeof(Index) +
                cell_offsets.span() * sizeof(Index) + sorted.span() * sizeof(Index) +
                row_cell.span() * sizeof(int) + row_words.span() * sizeof(std::size_t) +
-               words.span() * sizeof(std::uint64_t);
+               words.span() * sizeof(std::uint64_t) + radius.span() * sizeof(double);
     }
 };
 
@@ -130,55 +144,206 @@ struct ListCursor {
     }
 };
 
+//! Decodes one row of a Cells list, a batch of indices at a time: the candidates of the row's
+//! stencil, in list order, that meet the build's criterion at the positions `x`, among the
+//! cells within the largest radius a pair can have of x_i now (StencilReach: skipping the
+//! others takes a third of the candidates). The test is the build's (NeighborList::fill's) to
+//! the bit, so at the build's positions the rows are the bit form's; later they hold every
+//! pair within the radii less the particles' largest move since the build. An empty cursor for
+//! the other forms.
+template <int Dim, class Space, class XView>
+struct CellCursor {
+    const Index* cell_offsets; //!< the list's cell offsets
+    const Index* sorted;       //!< its cell order
+    const double* radius;      //!< the build's radii
+    const XView& x;            //!< the positions of the traversal
+    CellGrid<Dim> grid;        //!< the list's grid
+    StencilRows<Dim> stencil;  //!< the current stencil row
+    StencilReach<Dim> reach;   //!< which of its cells can hold a pair
+    int c[Dim] = {};           //!< the row's cell at the build
+    Index i = 0;               //!< the row
+    double xi[Dim] = {};       //!< its position
+    double R_i = 0.0;          //!< its radius
+    bool symmetric = false;    //!< NeighborCriterion::Symmetric
+    bool wraps = false;        //!< separations of nearest images (as the build's)
+    bool done = true;          //!< past the stencil's last row
+    Index k = 0, end = 0;      //!< the next candidate's place; the end of its stencil row
+
+    KOKKOS_INLINE_FUNCTION CellCursor(const NeighborList<Dim, Space>& list, const XView& x_,
+                                      const Index i_)
+        : cell_offsets(list.cell_offsets.data()), sorted(list.sorted.data()),
+          radius(list.radius.data()), x(x_), grid(list.grid), i(i_) {
+        if (list.storage != NeighborStorage::Cells)
+            return;
+        int cell = list.row_cell(i);
+        for (int d = 0; d < Dim; ++d) {
+            c[d] = cell % grid.n[d];
+            cell /= grid.n[d];
+            xi[d] = x(i, d);
+        }
+        stencil = StencilRows<Dim>(grid, c);
+        wraps = grid.stencilWraps(c);
+        R_i = radius[i];
+        symmetric = list.criterion == NeighborCriterion::Symmetric;
+        const double R_pair = symmetric && list.max_radius > R_i ? list.max_radius : R_i;
+        reach = StencilReach<Dim>(grid, c, xi, R_pair);
+        done = false;
+        enterStencilRow();
+    }
+
+    //! Makes the candidates' range that of the current stencil row (piece), or of the next one
+    //! with cells in reach; done past the last.
+    KOKKOS_INLINE_FUNCTION void enterStencilRow() {
+        do {
+            // The piece's cells as unwrapped x coordinates [u0, u1], clipped to the reach.
+            const int u0 = stencil.lo[0] + (stencil.piece == 0 ? 0 : stencil.count_x[0]);
+            const int u1 = u0 + stencil.rowCells() - 1;
+            int lo = u0, hi = u1;
+            if (reach.active) {
+                const double gap2 = reach.rowGap2(grid, stencil, c);
+                if (!(gap2 < reach.R2))
+                    continue;
+                int first, last;
+                reach.xCells(grid, c[0], gap2, first, last);
+                lo = first > u0 ? first : u0;
+                hi = last < u1 ? last : u1;
+                if (lo > hi)
+                    continue;
+            }
+            const int first_cell = stencil.firstCell(grid);
+            k = cell_offsets[first_cell + (lo - u0)];
+            end = cell_offsets[first_cell + (hi - u0) + 1];
+            return;
+        } while (stencil.next());
+        done = true;
+    }
+
+    //! Tests candidates of the current stencil row into batch[out, capacity); returns the new
+    //! out. A chunk at a time: its tests first, in a loop without branches that the compiler
+    //! vectorises (one candidate at a time took ~7 cycles each, as long as the density pass'
+    //! pair work), then its neighbours in order, each written and counted without a branch.
+    template <bool Wraps>
+    KOKKOS_INLINE_FUNCTION int scan(Index* batch, int out, const int capacity) {
+#if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)
+        constexpr Index kChunk = 8; // a device thread's arrays live in slow local memory
+#else
+        constexpr Index kChunk = 64;
+#endif
+        while (k < end && out < capacity) {
+            Index m = end - k < kChunk ? end - k : kChunk;
+            m = capacity - out < m ? capacity - out : m;
+            const Index* place = sorted + k;
+            int inside[kChunk];
+            for (Index t = 0; t < m; ++t) {
+                const Index j = place[t];
+                double r2 = 0.0;
+                for (int d = 0; d < Dim; ++d) {
+                    const double dx = Wraps ? grid.separation(xi[d] - x(j, d), d) : xi[d] - x(j, d);
+                    r2 += dx * dx;
+                }
+                const double R_j = radius[j];
+                const double R = symmetric & (R_j > R_i) ? R_j : R_i;
+                inside[t] = (r2 < R * R) & (j != i);
+            }
+            for (Index t = 0; t < m; ++t) {
+                batch[out] = place[t];
+                out += inside[t];
+            }
+            k += m;
+        }
+        return out;
+    }
+
+    //! Decodes into `batch` until it is full or the row is done; returns how many it wrote (0
+    //! once the row is done). Kept out of line, as ListCursor::fill.
+    template <int Capacity>
+    BILLOW_NOINLINE_FUNCTION int fill(Index* batch) {
+        int out = 0;
+        while (!done && out < Capacity) {
+            out = wraps ? scan<true>(batch, out, Capacity) : scan<false>(batch, out, Capacity);
+            if (k == end) {
+                if (stencil.next())
+                    enterStencilRow();
+                else
+                    done = true;
+            }
+        }
+        return out;
+    }
+};
+
 } // namespace Impl
 
 //! Calls visit_span(row, n) for consecutive runs row[0, n) of the neighbours of row i, in list
-//! order: an index row is one run, a bit-form row is decoded into a batch of indices at a time.
+//! order: an index row is one run, a bit-form or Cells row is decoded into a batch of indices
+//! at a time (a Cells row against the positions `x`, which the other forms do not read).
 //! Visiting a decoded batch in the same loop as an index row keeps the decoder's state and its
 //! mispredicted branches (a word's last bit, a stencil row's end) apart from the pair loop:
 //! interleaved, they would cost it its registers and the pair work in flight. Always inlined:
 //! called, the pass' accumulator would live in memory, behind the visitor's reference. The
 //! form is a run-time choice, one predictable branch per row: as a template parameter it
 //! would double every pass' instantiations for a knob that changes no result.
-template <int Dim, class Space, class VisitSpan>
+template <int Dim, class Space, class XView, class VisitSpan>
 KOKKOS_FORCEINLINE_FUNCTION void forEachListedRun(const NeighborList<Dim, Space>& list,
-                                                  const Index i, const VisitSpan& visit_span) {
+                                                  const XView& x, const Index i,
+                                                  const VisitSpan& visit_span) {
 #if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)
     constexpr int kBatch = 64; // a word at a time: a device thread's local memory is slow
 #else
     constexpr int kBatch = 512; // a row of up to ~450 neighbours in one batch
 #endif
-    const bool bits = list.storage == NeighborStorage::Bits;
-    Impl::ListCursor<Dim, Space> cursor(list, i);
+    const NeighborStorage storage = list.storage;
+    Impl::ListCursor<Dim, Space> bits(list, i);
+    Impl::CellCursor<Dim, Space, XView> cells(list, x, i);
     Index batch[kBatch];
     const Index* row = batch;
     int n;
-    if (bits) {
-        n = cursor.template fill<kBatch>(batch);
-    } else {
+    if (storage == NeighborStorage::Indices) {
         row = list.neighbors.data() + list.offsets(i);
         n = static_cast<int>(list.offsets(i + 1) - list.offsets(i));
+    } else {
+        n = storage == NeighborStorage::Bits ? bits.template fill<kBatch>(batch)
+                                             : cells.template fill<kBatch>(batch);
     }
+    // One call of visit_span: it is the pass' pair loop, inlined once.
     while (n > 0) {
         visit_span(row, n);
         row = batch;
-        n = bits ? cursor.template fill<kBatch>(batch) : 0;
+        n = storage == NeighborStorage::Indices ? 0
+            : storage == NeighborStorage::Bits  ? bits.template fill<kBatch>(batch)
+                                                : cells.template fill<kBatch>(batch);
     }
 }
 
-//! Calls visit(j) for each neighbour j of row i, in list order.
-template <int Dim, class Space, class Visit>
-KOKKOS_FORCEINLINE_FUNCTION void forEachListed(const NeighborList<Dim, Space>& list, const Index i,
-                                               const Visit& visit) {
-    forEachListedRun(list, i, [&](const Index* row, const int n) {
+//! Calls visit(j) for each neighbour j of row i, in list order (`x` as forEachListedRun's).
+template <int Dim, class Space, class XView, class Visit>
+KOKKOS_FORCEINLINE_FUNCTION void forEachListed(const NeighborList<Dim, Space>& list, const XView& x,
+                                               const Index i, const Visit& visit) {
+    forEachListedRun(list, x, i, [&](const Index* row, const int n) {
         for (int k = 0; k < n; ++k)
             visit(row[k]);
     });
 }
 
-//! Number of neighbours of row i.
+//! Calls visit(j) for every candidate j != i of row i's stencil (a bit-form or Cells list), in
+//! list order: a superset of the row's neighbours at any positions of the list's lifetime.
+template <int Dim, class Space, class Visit>
+KOKKOS_INLINE_FUNCTION void forEachStencilCandidate(const NeighborList<Dim, Space>& list,
+                                                    const Index i, const Visit& visit) {
+    StencilRows<Dim> rows(list.grid, list.row_cell(i));
+    do {
+        const int first = rows.firstCell(list.grid);
+        for (Index k = list.cell_offsets(first); k < list.cell_offsets(first + rows.rowCells());
+             ++k)
+            if (list.sorted(k) != i)
+                visit(list.sorted(k));
+    } while (rows.next());
+}
+
+namespace Impl {
+//! Number of entries of row i of a list that stores its rows (indices or bits).
 template <int Dim, class Space>
-KOKKOS_INLINE_FUNCTION std::size_t listedCount(const NeighborList<Dim, Space>& list,
+KOKKOS_INLINE_FUNCTION std::size_t storedCount(const NeighborList<Dim, Space>& list,
                                                const Index i) {
     if (list.storage == NeighborStorage::Indices)
         return list.offsets(i + 1) - list.offsets(i);
@@ -187,19 +352,46 @@ KOKKOS_INLINE_FUNCTION std::size_t listedCount(const NeighborList<Dim, Space>& l
         count += setBits(list.words(w));
     return count;
 }
+} // namespace Impl
+
+//! Number of neighbours of row i (`x` as forEachListedRun's).
+template <int Dim, class Space, class XView>
+KOKKOS_INLINE_FUNCTION std::size_t listedCount(const NeighborList<Dim, Space>& list, const XView& x,
+                                               const Index i) {
+    if (list.storage != NeighborStorage::Cells)
+        return Impl::storedCount(list, i);
+    std::size_t count = 0;
+    Impl::CellCursor<Dim, Space, XView> cursor(list, x, i);
+    Index batch[64];
+    for (int n = cursor.template fill<64>(batch); n > 0; n = cursor.template fill<64>(batch))
+        count += n;
+    return count;
+}
+
+//! The pair loops' work in row i, without positions: its neighbours, or the candidates a Cells
+//! row tests.
+template <int Dim, class Space>
+KOKKOS_INLINE_FUNCTION std::size_t rowWork(const NeighborList<Dim, Space>& list, const Index i) {
+    if (list.storage != NeighborStorage::Cells)
+        return Impl::storedCount(list, i);
+    std::size_t count = 0;
+    forEachStencilCandidate(list, i, [&](Index) { ++count; });
+    return count;
+}
 
 namespace Impl {
 
-//! The rows of `list` as compressed rows of indices: (offsets, neighbours).
-template <int Dim, class Space>
+//! The rows of `list` as compressed rows of indices: (offsets, neighbours); `x` as
+//! forEachListedRun's.
+template <int Dim, class Space, class XView>
 std::pair<Kokkos::View<std::size_t*, typename Space::memory_space>,
           Kokkos::View<Index*, typename Space::memory_space>>
-expandRows(const NeighborList<Dim, Space>& list) {
+expandRows(const NeighborList<Dim, Space>& list, const XView& x) {
     using Mem = typename Space::memory_space;
     Kokkos::View<std::size_t*, Mem> offsets("billow::NeighborList::offsets", list.n_query + 1);
     Kokkos::parallel_for(
         "billow::NeighborList::expandCount", Kokkos::RangePolicy<Space>(0, list.n_query),
-        KOKKOS_LAMBDA(const Index i) { offsets(i + 1) = listedCount(list, i); });
+        KOKKOS_LAMBDA(const Index i) { offsets(i + 1) = listedCount(list, x, i); });
     const std::size_t pairs = countsToOffsets<Space>("billow::NeighborList::expandScan", offsets);
     Kokkos::View<Index*, Mem> neighbors(
         Kokkos::view_alloc("billow::NeighborList::neighbors", Kokkos::WithoutInitializing), pairs);
@@ -207,7 +399,7 @@ expandRows(const NeighborList<Dim, Space>& list) {
         "billow::NeighborList::expandFill", Kokkos::RangePolicy<Space>(0, list.n_query),
         KOKKOS_LAMBDA(const Index i) {
             std::size_t k = offsets(i);
-            forEachListed(list, i, [&](const Index j) { neighbors(k++) = j; });
+            forEachListed(list, x, i, [&](const Index j) { neighbors(k++) = j; });
         });
     Space().fence();
     return {offsets, neighbors};
@@ -265,7 +457,8 @@ KOKKOS_INLINE_FUNCTION std::size_t candidateCount(const int* c, const CellGrid<D
 //! largest of them (CellGrid::make's `radius`), and along a dimension where it wraps the
 //! positions must lie in the period (wrapped into the box). With particle IDs `ids`, each row is
 //! ordered by stencil cell then ID: the same on every rank count, given the same grid, so the
-//! gather sums are the same bits however the particles are distributed.
+//! gather sums are the same bits however the particles are distributed. A Cells list keeps
+//! `radius` itself (not a copy): the caller must leave it unchanged.
 template <int Dim, class Space = ExecSpace>
 NeighborList<Dim, Space>
 buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
@@ -285,6 +478,40 @@ buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space
     }
     const auto cell_offsets = list.cell_offsets;
     const auto sorted = list.sorted;
+    const bool keep_bits = storage != NeighborStorage::Cells;
+
+    list.row_cell = Kokkos::View<int*, Mem>(
+        Kokkos::view_alloc("billow::NeighborList::rowCell", Kokkos::WithoutInitializing), n_query);
+    if (keep_bits)
+        list.row_words =
+            Kokkos::View<std::size_t*, Mem>("billow::NeighborList::rowWords", n_query + 1);
+    const auto row_cell = list.row_cell;
+    const auto row_words = list.row_words;
+    Kokkos::parallel_for(
+        "billow::NeighborList::count", Kokkos::RangePolicy<Space>(0, n_query),
+        KOKKOS_LAMBDA(const Index i) {
+            int c[Dim];
+            for (int d = 0; d < Dim; ++d)
+                c[d] = grid.coord(x(i, d), d);
+            row_cell(i) = grid.linear(c);
+            if (keep_bits)
+                row_words(i + 1) = (Impl::candidateCount<Dim>(c, grid, cell_offsets) + 63) / 64;
+        });
+    if (!keep_bits) {
+        list.storage = NeighborStorage::Cells;
+        list.radius = radius;
+        list.criterion = criterion;
+        Kokkos::parallel_reduce(
+            "billow::NeighborList::maxRadius", Kokkos::RangePolicy<Space>(0, n_total),
+            KOKKOS_LAMBDA(const Index j, double& m) { m = radius(j) > m ? radius(j) : m; },
+            Kokkos::Max<double>(list.max_radius));
+        Kokkos::parallel_reduce(
+            "billow::NeighborList::countCells", Kokkos::RangePolicy<Space>(0, n_query),
+            KOKKOS_LAMBDA(const Index i, std::size_t& pairs) { pairs += listedCount(list, x, i); },
+            list.n_pairs);
+        Space().fence();
+        return list;
+    }
     Kokkos::View<double* [Dim], Mem> xs(
         Kokkos::view_alloc("billow::NeighborList::xs", Kokkos::WithoutInitializing), n_total);
     Kokkos::View<double*, Mem> rs(
@@ -296,21 +523,6 @@ buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space
             for (int d = 0; d < Dim; ++d)
                 xs(k, d) = x(j, d);
             rs(k) = radius(j);
-        });
-
-    list.row_cell = Kokkos::View<int*, Mem>(
-        Kokkos::view_alloc("billow::NeighborList::rowCell", Kokkos::WithoutInitializing), n_query);
-    list.row_words = Kokkos::View<std::size_t*, Mem>("billow::NeighborList::rowWords", n_query + 1);
-    const auto row_cell = list.row_cell;
-    const auto row_words = list.row_words;
-    Kokkos::parallel_for(
-        "billow::NeighborList::count", Kokkos::RangePolicy<Space>(0, n_query),
-        KOKKOS_LAMBDA(const Index i) {
-            int c[Dim];
-            for (int d = 0; d < Dim; ++d)
-                c[d] = grid.coord(x(i, d), d);
-            row_cell(i) = grid.linear(c);
-            row_words(i + 1) = (Impl::candidateCount<Dim>(c, grid, cell_offsets) + 63) / 64;
         });
     const std::size_t n_words = countsToOffsets<Space>("billow::NeighborList::scan", row_words);
     list.words = Kokkos::View<std::uint64_t*, Mem>(
@@ -356,7 +568,7 @@ buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space
         NeighborList<Dim, Space> indexed;
         indexed.n_query = n_query;
         indexed.grid = grid; // the pair loops' nearest images
-        std::tie(indexed.offsets, indexed.neighbors) = Impl::expandRows(list);
+        std::tie(indexed.offsets, indexed.neighbors) = Impl::expandRows(list, x);
         // Counted from the decoded rows, not copied from the fill's count: the two must agree.
         indexed.n_pairs = indexed.neighbors.extent(0);
         return indexed;
@@ -371,10 +583,15 @@ struct ListedRows {
     std::vector<Index> neighbors;     //!< neighbour indices, row by row, in list order
 };
 
-//! Decodes every row of `list` (on its own back end) into ListedRows.
+//! Decodes every row of `list` (on its own back end) into ListedRows; a Cells list's rows at the
+//! positions `x` (locals and ghosts).
 template <int Dim, class Space>
-ListedRows listedRows(const NeighborList<Dim, Space>& list) {
-    const auto rows = Impl::expandRows(list);
+ListedRows listedRows(const NeighborList<Dim, Space>& list,
+                      const Kokkos::View<double* [Dim], typename Space::memory_space>& x = {}) {
+    if (list.storage == NeighborStorage::Cells && x.extent(0) < list.sorted.extent(0))
+        throw std::invalid_argument("listedRows: a Cells list needs the positions of all " +
+                                    std::to_string(list.sorted.extent(0)) + " particles");
+    const auto rows = Impl::expandRows(list, x);
     const auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), rows.first);
     const auto neighbors = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), rows.second);
     ListedRows listed;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # \brief The default deck runs and writes its outputs; results are bitwise independent of the
 # OpenMP thread count (deterministic gather loops and reductions) and of the neighbour list's
-# form (hydro.neighbour_list).
+# form (hydro.neighbour_list: indices, bits, cells).
 source "$(dirname "$0")/common.sh"
 
 "$billow" info > info.txt || fail "info failed"
@@ -29,6 +29,11 @@ same_results one two
 OMP_NUM_THREADS=2 "$billow" run "${small[@]}" --set hydro.neighbour_list=bits \
     --set output.directory=bits > bits.log || fail "run with a bit list failed: $(cat bits.log)"
 same_results one bits
+# A Cells list tests each pass' stencil candidates at the current positions: the pairs inside
+# a support are the same, in the same order, and the rest add +0, so again the same bits.
+OMP_NUM_THREADS=2 "$billow" run "${small[@]}" --set hydro.neighbour_list=cells \
+    --set output.directory=cells > cells.log || fail "run with a Cells list failed: $(cat cells.log)"
+same_results one cells
 # The same for MFM (cubic spline, 32 neighbours): its flux pass is gather-form too.
 mfm=(--set hydro.scheme=mfm --set hydro.kernel=cubic_spline --set hydro.neighbours=32)
 OMP_NUM_THREADS=1 "$billow" run "${small[@]}" "${mfm[@]}" --set output.directory=mfm_one > mfm_one.log ||
@@ -42,6 +47,11 @@ OMP_NUM_THREADS=2 "$billow" run "${small[@]}" "${mfm[@]}" --set hydro.neighbour_
     --set output.directory=mfm_bits > mfm_bits.log ||
     fail "MFM run with a bit list failed: $(cat mfm_bits.log)"
 same_results mfm_one mfm_bits
+# Not for MFM: its flux pass takes the signal velocity over the list's skin pairs too, which a
+# Cells row holds at the current positions (docs/performance.md, "No list"). It runs.
+OMP_NUM_THREADS=2 "$billow" run "${small[@]}" "${mfm[@]}" --set hydro.neighbour_list=cells \
+    --set output.directory=mfm_cells > mfm_cells.log ||
+    fail "MFM run with a Cells list failed: $(cat mfm_cells.log)"
 # A snapshot is a valid IC file: restart from it with the same deck.
 # Without time.begin the run continues at the snapshot's Time (2.0).
 "$billow" run "${small[@]}" --set output.directory=again \

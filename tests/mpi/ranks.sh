@@ -6,7 +6,8 @@
 # come out bitwise equal; only the global totals (summed per rank, then in rank order) may
 # differ in the last bits. Decks: the 3D Sod tube (SPH, global steps) and the 2D KHI of McNally
 # et al. with SPH (Cullen-Dehnen, time-dependent conduction, block steps with the wake-up
-# limiter) and with MFM (block steps), 20 steps each, and the Sod tube again from the first
+# limiter) and with MFM (block steps), 20 steps each, SPH's also without a list
+# (hydro.neighbour_list: cells), and the Sod tube again from the first
 # 1-rank snapshot as IC file, which each rank reads its share of in parallel. Snapshots are
 # written collectively (parallel HDF5); yt reads the 4-rank Sod snapshot.
 # Usage: ranks.sh BILLOW MPIRUN
@@ -68,4 +69,12 @@ check_deck khi_sph "$root_dir/inputs/khi/mcnally_2d.yaml" \
 check_deck khi_mfm "$root_dir/inputs/khi/mcnally_2d.yaml" \
     --set scene.initial_conditions.spacing=0.03125 --set analysis.khi=false \
     --set hydro.scheme=mfm --set hydro.kernel=cubic_spline --set hydro.neighbours=20
+# Without a list (each pass tests its stencil's candidates; a pass over the active rows
+# exchanges every ghost among their candidates): the same bits on every rank count, and the
+# same as the list's.
+check_deck khi_sph_cells "$root_dir/inputs/khi/mcnally_2d.yaml" \
+    --set scene.initial_conditions.spacing=0.03125 --set analysis.khi=false \
+    --set hydro.neighbour_list=cells
+h5diff -q "$(last_snapshot khi_sph/1)" "$(last_snapshot khi_sph_cells/1)" /PartType0 /PartType0 ||
+    fail "khi_sph: the run without a list differs from the run with one"
 finish

@@ -2,6 +2,7 @@
 //! grid's stencil and nearest images where it wraps.
 #include "neighbors/CellSort.hpp"
 #include "neighbors/PeriodicLayout.hpp"
+#include "neighbors/StencilReach.hpp"
 #include "support/RandomParticles.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace {
@@ -133,6 +135,77 @@ TEST(StencilRows, WrapsVisitingEachCellWithinReachOnce) {
                             }
                     }
             }
+}
+
+// The cells (coordinates relative to c) of the stencil of c that StencilReach keeps in reach R
+// of xi, visited row by row as the Cells cursor does (one piece per row: c away from edges
+// that wrap).
+std::vector<std::array<int, 3>> cellsInReach(const CellGrid<3>& g, const int* c, const double* xi,
+                                             double R) {
+    const StencilReach<3> reach(g, c, xi, R);
+    std::vector<std::array<int, 3>> kept;
+    StencilRows<3> rows(g, c);
+    do {
+        const int u0 = rows.lo[0], u1 = rows.hi[0];
+        const double gap2 = reach.rowGap2(g, rows, c);
+        if (!(gap2 < reach.R2))
+            continue;
+        int first, last;
+        reach.xCells(g, c[0], gap2, first, last);
+        for (int u = std::max(first, u0); u <= std::min(last, u1); ++u)
+            kept.push_back({u - c[0], rows.s[1] - c[1], rows.s[2] - c[2]});
+    } while (rows.next());
+    std::sort(kept.begin(), kept.end());
+    return kept;
+}
+
+TEST(StencilReach, KeepsTheCellsWhoseBoxesLieWithinReach) {
+    // Unit cells, R = 2 (reach 2), c in the middle of a periodic grid of 20^3.
+    const kernels::Vec<3> lo{{0.0, 0.0, 0.0}}, hi{{20.0, 20.0, 20.0}};
+    const auto g = CellGrid<3>::make(lo, hi, 2.0, 1 << 20, 2, 7u);
+    ASSERT_EQ(g.reach[0], 2);
+    const int c[3] = {10, 10, 10};
+    // From the cell's centre a cell q away is max(0, |q| - 1/2) per axis away: within 2 unless
+    // two axes have |q| = 2 (2 x 1.5^2 > 4), so 125 - 44 cells are kept.
+    const double centre[3] = {10.5, 10.5, 10.5};
+    EXPECT_EQ(cellsInReach(g, c, centre, 2.0).size(), 81u);
+    // From anywhere in and around the cell (a particle moved since the sort), exactly the cells
+    // whose boxes [q, q + 1) lie nearer than R.
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> at(9.7, 11.3);
+    for (int trial = 0; trial < 200; ++trial) {
+        const double xi[3] = {at(random), at(random), at(random)};
+        const double R = 1.5 + 0.25 * (trial % 3);
+        std::vector<std::array<int, 3>> expected;
+        for (int qx = -2; qx <= 2; ++qx)
+            for (int qy = -2; qy <= 2; ++qy)
+                for (int qz = -2; qz <= 2; ++qz) {
+                    const int q[3] = {qx, qy, qz};
+                    double d2 = 0.0;
+                    for (int d = 0; d < 3; ++d) {
+                        const double lower = c[d] + q[d], upper = lower + 1.0;
+                        const double gap = std::max({0.0, lower - xi[d], xi[d] - upper});
+                        d2 += gap * gap;
+                    }
+                    if (d2 < R * R)
+                        expected.push_back({qx, qy, qz});
+                }
+        EXPECT_EQ(cellsInReach(g, c, xi, R), expected) << "trial " << trial;
+    }
+}
+
+TEST(StencilReach, EdgeCellsOfAnOpenGridReachToInfinity) {
+    // A particle sorted into the top x cell of an open grid and moved 5 cells beyond it: that
+    // cell's clamped positions may lie next to it, so the cell stays in reach.
+    const kernels::Vec<3> lo{{0.0, 0.0, 0.0}}, hi{{20.0, 20.0, 20.0}};
+    const auto g = CellGrid<3>::make(lo, hi, 2.0, 1 << 20, 2, 0u);
+    const int c[3] = {19, 10, 10};
+    const double xi[3] = {24.5, 10.5, 10.5};
+    const auto kept = cellsInReach(g, c, xi, 2.0);
+    EXPECT_TRUE(std::find(kept.begin(), kept.end(), std::array<int, 3>{0, 0, 0}) != kept.end());
+    // The cells below it are 5 or more cells away.
+    for (const auto& q : kept)
+        EXPECT_EQ(q[0], 0);
 }
 
 // The driver's rule: nearest images along a periodic dimension at least four search widths

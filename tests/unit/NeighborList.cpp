@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <random>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <type_traits>
@@ -27,6 +29,12 @@ struct Scenario {
     bool periodic;
     NeighborCriterion criterion;
 };
+
+const char* storageName(const NeighborStorage storage) {
+    return storage == NeighborStorage::Bits    ? "bits"
+           : storage == NeighborStorage::Cells ? "cells"
+                                               : "indices";
+}
 
 constexpr int kIdentityImage(int dim) {
     return dim == 1 ? 1 : (dim == 2 ? 4 : 13);
@@ -51,7 +59,7 @@ std::vector<Pair> billowPairs(ParticleSet<Dim>& p, const Box<Dim>& box, const Sc
     const auto grid = CellGrid<Dim>::make(layout.lo, layout.hi, width, 1 << 22, 2, wrap);
     auto list = buildNeighborList<Dim, Space>(p.x, radius, p.nLocal(), total, grid, s.criterion, {},
                                               storage);
-    const ListedRows rows = listedRows(list);
+    const ListedRows rows = listedRows(list, p.x);
     const auto& offsets = rows.offsets;
     const auto& nbrs = rows.neighbors;
     const auto source = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.source);
@@ -147,8 +155,9 @@ void checkAgainstBruteForce(const Scenario& s) {
             wraps.push_back((1u << (Dim - 1)) - 1);
     }
     for (const unsigned wrap : wraps)
-        for (const auto storage : {NeighborStorage::Indices, NeighborStorage::Bits}) {
-            SCOPED_TRACE(storage == NeighborStorage::Bits ? "bits" : "indices");
+        for (const auto storage :
+             {NeighborStorage::Indices, NeighborStorage::Bits, NeighborStorage::Cells}) {
+            SCOPED_TRACE(storageName(storage));
             SCOPED_TRACE("dimensions that wrap: " + std::to_string(wrap));
             const auto found =
                 billowPairs<Dim, ExecSpace>(p, box, s, storage, nullptr, nullptr, wrap);
@@ -219,38 +228,65 @@ TEST(NeighborList, MatchesBruteForce2dLatticePeriodicMixedH) {
         {900, 10.0, 0.35, 0.8, test::Layout::Lattice, true, NeighborCriterion::Symmetric});
 }
 
-// The list of a periodic 3D scenario in both forms: (bits, indices); `wrap` as billowPairs'.
-std::pair<NeighborList<3, ExecSpace>, NeighborList<3, ExecSpace>>
-bothForms(const Scenario& s, unsigned seed, unsigned wrap = 0) {
-    auto p = test::makeParticles<3>(s.n, s.L, s.h_min, s.h_max, s.layout, seed);
+// The list of a periodic 3D scenario in each form, and its particles (a Cells list decodes
+// against their positions); `wrap` as billowPairs'.
+struct AllForms {
+    ParticleSet<3> p;
+    NeighborList<3, ExecSpace> bits, indices, cells;
+};
+AllForms allForms(const Scenario& s, unsigned seed, unsigned wrap = 0) {
+    AllForms f{test::makeParticles<3>(s.n, s.L, s.h_min, s.h_max, s.layout, seed), {}, {}, {}};
     Box<3> box{{{s.L, s.L, s.L}}, true};
-    NeighborList<3, ExecSpace> bits, indices;
-    billowPairs<3, ExecSpace>(p, box, s, NeighborStorage::Bits, &bits, nullptr, wrap);
-    billowPairs<3, ExecSpace>(p, box, s, NeighborStorage::Indices, &indices, nullptr, wrap);
-    return {bits, indices};
+    billowPairs<3, ExecSpace>(f.p, box, s, NeighborStorage::Bits, &f.bits, nullptr, wrap);
+    billowPairs<3, ExecSpace>(f.p, box, s, NeighborStorage::Indices, &f.indices, nullptr, wrap);
+    billowPairs<3, ExecSpace>(f.p, box, s, NeighborStorage::Cells, &f.cells, nullptr, wrap);
+    return f;
 }
 
-// Checks every row of a periodic 3D scenario's bit list against a reference that enumerates
-// the row's stencil on the host, candidate by candidate, without the bits: the decoder must
-// give exactly these neighbours in exactly this order, with the host batch (512) and with the
-// devices' (64). Returns the longest row. (Symmetric criterion; `wrap` as billowPairs': a
-// wrapped stencil's rows come in pieces.)
-std::size_t checkDecodedRows(const Scenario& s, unsigned seed, unsigned wrap = 0) {
+// Checks every row of a periodic 3D scenario's bit or Cells list against a reference that
+// enumerates the row's stencil on the host, candidate by candidate, without the bits: the
+// decoder must give exactly these neighbours in exactly this order, with the host batch (512)
+// and with the devices' (64). With `jitter`, every position (ghosts' too) moves by up to that
+// along each axis after the build, d = sqrt(3) jitter at most, and a Cells row must follow: in
+// list order, candidates within the build's radii R at the new positions only, and all those
+// within R - d (what a cell skipped as out of reach cannot hold). Returns the longest row.
+// (Symmetric criterion; `wrap` as billowPairs': a wrapped stencil's rows come in pieces.)
+std::size_t checkDecodedRows(const Scenario& s, unsigned seed, unsigned wrap = 0,
+                             NeighborStorage storage = NeighborStorage::Bits, double jitter = 0.0) {
     auto p = test::makeParticles<3>(s.n, s.L, s.h_min, s.h_max, s.layout, seed);
     Box<3> box{{{s.L, s.L, s.L}}, true};
     NeighborList<3, ExecSpace> list;
     ScalarView<> radius;
-    billowPairs<3, ExecSpace>(p, box, s, NeighborStorage::Bits, &list, &radius, wrap);
+    billowPairs<3, ExecSpace>(p, box, s, storage, &list, &radius, wrap);
+    if (jitter > 0.0) {
+        const auto moved = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.x);
+        std::mt19937 random(seed);
+        std::uniform_real_distribution<double> offset(-jitter, jitter);
+        for (std::size_t j = 0; j < moved.extent(0); ++j)
+            for (int d = 0; d < 3; ++d)
+                moved(j, d) += offset(random);
+        Kokkos::deep_copy(p.x, moved);
+    }
     const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.x);
     const auto R = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), radius);
     const auto cells = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.cell_offsets);
     const auto sorted = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.sorted);
     const auto row_cell = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.row_cell);
-    const ListedRows decoded = listedRows(list);
-    EXPECT_EQ(decoded.neighbors.size(), list.pairs());
+    const ListedRows decoded = listedRows(list, p.x);
+    if (jitter == 0.0) {
+        EXPECT_EQ(decoded.neighbors.size(), list.pairs());
+    }
     std::size_t longest = 0;
+    const double moved_most = std::sqrt(3.0) * jitter;
+    // Whether `part` is `whole` less some of its entries, in order.
+    const auto subsequence = [](const std::vector<Index>& part, const std::vector<Index>& whole) {
+        std::size_t k = 0;
+        for (const Index j : whole)
+            k += k < part.size() && part[k] == j ? 1 : 0;
+        return k == part.size();
+    };
     for (Index i = 0; i < s.n; ++i) {
-        std::vector<Index> expected;
+        std::vector<Index> expected, sure;
         StencilRows<3> stencil(list.grid, row_cell(i));
         do {
             const int first = stencil.firstCell(list.grid);
@@ -264,19 +300,32 @@ std::size_t checkDecodedRows(const Scenario& s, unsigned seed, unsigned wrap = 0
                 const double Rij = std::max(R(i), R(j)); // the Symmetric criterion
                 if (j != i && r2 < Rij * Rij)
                     expected.push_back(j);
+                const double R_sure = Rij - moved_most;
+                if (j != i && R_sure > 0.0 && r2 < R_sure * R_sure)
+                    sure.push_back(j);
             }
         } while (stencil.next());
         longest = std::max(longest, expected.size());
         const std::vector<Index> row(decoded.neighbors.begin() + decoded.offsets[i],
                                      decoded.neighbors.begin() + decoded.offsets[i + 1]);
-        EXPECT_EQ(row, expected) << "row " << i;
+        if (jitter == 0.0) {
+            EXPECT_EQ(row, expected) << "row " << i;
+        } else {
+            EXPECT_TRUE(subsequence(row, expected)) << "row " << i << " lists a pair beyond R";
+            EXPECT_TRUE(subsequence(sure, row)) << "row " << i << " misses a pair within R - d";
+        }
         if constexpr (std::is_same_v<MemSpace, Kokkos::HostSpace>) {
-            Impl::ListCursor<3, ExecSpace> cursor(list, i);
+            Impl::ListCursor<3, ExecSpace> bits(list, i);
+            Impl::CellCursor<3, ExecSpace, VectorView<3>> cells(list, p.x, i);
+            const auto fill = [&](Index* batch) {
+                return storage == NeighborStorage::Bits ? bits.fill<64>(batch)
+                                                        : cells.fill<64>(batch);
+            };
             std::vector<Index> small;
             Index batch[64];
-            for (int n = cursor.fill<64>(batch); n > 0; n = cursor.fill<64>(batch))
+            for (int n = fill(batch); n > 0; n = fill(batch))
                 small.insert(small.end(), batch, batch + n);
-            EXPECT_EQ(small, expected) << "row " << i << ", batches of 64";
+            EXPECT_EQ(small, row) << "row " << i << ", batches of 64";
         }
     }
     return longest;
@@ -299,32 +348,63 @@ TEST(NeighborList, BitsDecodeToTheStencilCandidatesInCellOrder) {
             wrap);
 }
 
-TEST(NeighborList, BitsAndIndicesHoldTheSameRowsInTheSameOrder) {
-    for (const unsigned wrap : {0u, 7u}) { // ghost copies; nearest images, rows in pieces
-        SCOPED_TRACE("dimensions that wrap: " + std::to_string(wrap));
-        const auto [bits, indices] = bothForms(
-            {1500, 10.0, 0.4, 1.0, test::Layout::Random, true, NeighborCriterion::Symmetric}, 9,
-            wrap);
-        ASSERT_EQ(bits.storage, NeighborStorage::Bits);
-        ASSERT_EQ(indices.storage, NeighborStorage::Indices);
-        ASSERT_EQ(bits.pairs(), indices.pairs());
-        const ListedRows a = listedRows(bits);
-        const ListedRows b = listedRows(indices);
-        EXPECT_EQ(a.offsets, b.offsets);
-        EXPECT_EQ(a.neighbors, b.neighbors);
+TEST(NeighborList, CellsDecodeToTheCandidatesWithinTheBuildRadiiWhereverTheyMove) {
+    if (!std::is_same_v<MemSpace, Kokkos::HostSpace>)
+        GTEST_SKIP() << "the reference repeats the host's arithmetic (a device may fuse it)";
+    const Scenario s{
+        1500, 10.0, 0.4, 1.0, test::Layout::Random, true, NeighborCriterion::Symmetric};
+    for (const double jitter : {0.0, 0.3}) { // at the build's positions; moved by 0.3 radii
+        SCOPED_TRACE("jitter " + std::to_string(jitter));
+        checkDecodedRows(s, 31, 0u, NeighborStorage::Cells, jitter);
+        checkDecodedRows(s, 32, 7u, NeighborStorage::Cells, jitter);
+        // Rows longer than a host batch.
+        const std::size_t longest = checkDecodedRows(
+            {300, 4.0, 1.0, 1.6, test::Layout::Random, true, NeighborCriterion::Symmetric}, 33, 0u,
+            NeighborStorage::Cells, jitter);
+        EXPECT_GT(longest, 512u);
     }
 }
 
-TEST(NeighborList, BitsTakeAFractionOfTheIndices) {
+TEST(NeighborList, EveryFormHoldsTheSameRowsInTheSameOrder) {
+    for (const unsigned wrap : {0u, 7u}) { // ghost copies; nearest images, rows in pieces
+        SCOPED_TRACE("dimensions that wrap: " + std::to_string(wrap));
+        const AllForms f = allForms(
+            {1500, 10.0, 0.4, 1.0, test::Layout::Random, true, NeighborCriterion::Symmetric}, 9,
+            wrap);
+        ASSERT_EQ(f.bits.storage, NeighborStorage::Bits);
+        ASSERT_EQ(f.indices.storage, NeighborStorage::Indices);
+        ASSERT_EQ(f.cells.storage, NeighborStorage::Cells);
+        ASSERT_EQ(f.bits.pairs(), f.indices.pairs());
+        ASSERT_EQ(f.cells.pairs(), f.indices.pairs());
+        const ListedRows a = listedRows(f.bits);
+        const ListedRows b = listedRows(f.indices);
+        const ListedRows c = listedRows(f.cells, f.p.x);
+        EXPECT_EQ(a.offsets, b.offsets);
+        EXPECT_EQ(a.neighbors, b.neighbors);
+        EXPECT_EQ(c.offsets, b.offsets);
+        EXPECT_EQ(c.neighbors, b.neighbors);
+    }
+}
+
+TEST(NeighborList, CellsRowsNeedPositions) {
+    const AllForms f =
+        allForms({300, 10.0, 0.4, 1.0, test::Layout::Random, true, NeighborCriterion::Gather}, 4);
+    EXPECT_THROW(listedRows(f.cells), std::invalid_argument);
+}
+
+TEST(NeighborList, BitsTakeAFractionOfTheIndicesAndCellsLess) {
     // 92 neighbours per particle (lattice vectors shorter than 3 spacings) and ~450 stencil
     // candidates: with the cell order and per-row words, ~80 bytes per particle against the
-    // indices' 368 (4 per entry) plus 8 for the row's offset.
+    // indices' 368 (4 per entry) plus 8 for the row's offset. A Cells list keeps the cell
+    // order, the rows' cells and the radii: 4 + 8 per particle and ghost (2.2 per local here)
+    // and 4 per row, ~30 bytes.
     const Index n = 8000;
-    const auto [bits, indices] =
-        bothForms({n, 10.0, 0.75, 0.75, test::Layout::Lattice, true, NeighborCriterion::Gather}, 3);
-    ASSERT_EQ(indices.pairs(), 92u * n);
-    EXPECT_EQ(indices.bytes(), 4 * indices.pairs() + 8u * (n + 1));
-    EXPECT_LT(3 * bits.bytes(), indices.bytes()) << bits.bytes() << " bytes";
+    const AllForms f =
+        allForms({n, 10.0, 0.75, 0.75, test::Layout::Lattice, true, NeighborCriterion::Gather}, 3);
+    ASSERT_EQ(f.indices.pairs(), 92u * n);
+    EXPECT_EQ(f.indices.bytes(), 4 * f.indices.pairs() + 8u * (n + 1));
+    EXPECT_LT(3 * f.bits.bytes(), f.indices.bytes()) << f.bits.bytes() << " bytes";
+    EXPECT_LT(2 * f.cells.bytes(), f.bits.bytes()) << f.cells.bytes() << " bytes";
 }
 
 #if defined(KOKKOS_ENABLE_SERIAL) && defined(KOKKOS_ENABLE_OPENMP)

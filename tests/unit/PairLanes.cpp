@@ -92,7 +92,7 @@ ProbeResult probeReference(const NeighborList<3>& list, const VectorView<3>& x_v
                            const ScalarView<>& value_view) {
     const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), x_view);
     const auto value = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), value_view);
-    const ListedRows rows = listedRows(list);
+    const ListedRows rows = listedRows(list, x_view);
     ProbeResult ref;
     for (Index i = 0; i < list.n_query; ++i) {
         double sum = 0.0, chain = value(i);
@@ -150,7 +150,8 @@ TEST(PairLanes, LanesSumInListOrderWhateverTheirNumberAndTheListForm) {
     }
     const auto grid = CellGrid<3>::make(lo, hi, 2.2, 1 << 20);
     std::size_t longest = 0;
-    for (const auto storage : {NeighborStorage::Indices, NeighborStorage::Bits}) {
+    for (const auto storage :
+         {NeighborStorage::Indices, NeighborStorage::Bits, NeighborStorage::Cells}) {
         const auto list = buildNeighborList<3, ExecSpace>(
             p.x, radius, n, n, grid, NeighborCriterion::Symmetric, {}, storage);
         const ProbeResult ref = probeReference(list, p.x, value);

@@ -7,6 +7,7 @@
 #include "sph/ArtificialViscosity.hpp"
 #include "sph/SmoothingLength.hpp"
 #include "sph/SphParams.hpp"
+#include "sph/WakeUp.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,6 +24,57 @@ TEST(SphTerms, ViscosityActsOnlyBetweenApproachingParticles) {
     EXPECT_DOUBLE_EQ(viscousPi(1.0, 1.0, 4.5, 0.5, 1.0), 0.0);
     // Pi = -alpha f v_sig w / (2 rho) > 0 for approaching pairs, symmetric in i and j.
     EXPECT_DOUBLE_EQ(viscousPi(0.8, 0.5, 4.5, -0.5, 1.0 / 2.0), 0.8 * 0.5 * 4.5 * 0.5 / 4.0);
+}
+
+// Particle 0 asleep (steps of 16 ticks, signal velocity 1), particle 1 active (a new step of
+// 2 ticks begins now, sound speed 10): 1 wakes 0 by both criteria of eq. 2.21.
+WakeUpPass<3, Kokkos::HostSpace> wakeUpPass() {
+    WakeUpPass<3, Kokkos::HostSpace> pass{};
+    pass.factor = 3.0;
+    pass.step_ratio = 4.0;
+    pass.beta = 3.0;
+    pass.support = 2.0;
+    pass.ti_now = 16;
+    pass.v = decltype(pass.v)("v", 2);
+    pass.h = decltype(pass.h)("h", 2);
+    pass.h(0) = 0.5;
+    pass.h(1) = 0.7;
+    pass.c = decltype(pass.c)("c", 2);
+    pass.c(0) = 1.0f;
+    pass.c(1) = 10.0f;
+    pass.signal = decltype(pass.signal)("signal", 2);
+    pass.signal(0) = 1.0f;
+    pass.step_begin = decltype(pass.step_begin)("step_begin", 2);
+    pass.step_end = decltype(pass.step_end)("step_end", 2);
+    pass.step_begin(0) = 0;
+    pass.step_end(0) = 32;
+    pass.step_begin(1) = 16;
+    pass.step_end(1) = 18;
+    return pass;
+}
+
+// The step 0 would take after particle 1 at distance r (0: not woken).
+int wakeStepAt(const WakeUpPass<3, Kokkos::HostSpace>& pass, double r) {
+    WakeUpPass<3, Kokkos::HostSpace>::Accumulator a;
+    pass.begin(0, a);
+    PairGeometry<3> pair;
+    pair.dx[0] = -r; // x_0 - x_1, with the active particle on +x
+    pair.dx[1] = pair.dx[2] = 0.0;
+    pair.r2 = r * r;
+    pair.r = r;
+    pass.interact(0, 1, pair, a);
+    return a.wake_step;
+}
+
+TEST(SphTerms, WakeUpCountsNeighboursWithinEitherSupportOnly) {
+    const auto pass = wakeUpPass();
+    // 2 h_0 = 1, 2 h_1 = 1.4: inside the larger support 1 wakes 0 to its step of 2 ticks.
+    EXPECT_EQ(wakeStepAt(pass, 0.5), 2);
+    EXPECT_EQ(wakeStepAt(pass, 1.2), 2);
+    // From 1.4 on (a listed pair in the list's skin) and at r = 0, nothing wakes.
+    EXPECT_EQ(wakeStepAt(pass, 1.4), 0);
+    EXPECT_EQ(wakeStepAt(pass, 1.5), 0);
+    EXPECT_EQ(wakeStepAt(pass, 0.0), 0);
 }
 
 TEST(SphTerms, BalsaraSwitchSeparatesCompressionFromShear) {

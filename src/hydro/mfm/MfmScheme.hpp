@@ -318,7 +318,7 @@ public:
         // that kick already, so redoing it would break conservation. The kick is small: the
         // particle was asleep in quiet gas.
         return wakeUpInactive(driver, rows, line, ti_now, factor, _params.neighbour_step_ratio, 1.0,
-                              false, "billow::Mfm::wakeUp");
+                              Kernel::support, false, "billow::Mfm::wakeUp");
     }
 
     //! Predicts rho and h of every local over dt from div v, as SPH does, then u, P and c from

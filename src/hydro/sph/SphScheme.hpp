@@ -217,7 +217,7 @@ public:
     int wakeUp(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line, int ti_now,
                double factor) const {
         return wakeUpInactive(driver, rows, line, ti_now, factor, _params.neighbour_step_ratio,
-                              _params.beta, true, "billow::Sph::wakeUp");
+                              _params.beta, Kernel::support, true, "billow::Sph::wakeUp");
     }
 
     //! Predicts rho and h of every local over dt from div v (rho ~ exp(-div v dt), h ~ rho^(-1/d)
