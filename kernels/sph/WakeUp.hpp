@@ -13,10 +13,9 @@ namespace billow::kernels {
 
 //! Gather pass over the inactive particles j (rows) and their neighbours i within either
 //! support, r < support max(h_i, h_j), as the force pass' pairs: a listed pair beyond both (in
-//! the list's skin) wakes nothing, so the result does not depend on the skin or the list's
-//! form. An active i is one whose new step began now (step_begin == ti_now). A woken j ends its
-//! step at the end of the shortest waking neighbour's step, and its opening half kick is corrected
-//! to that length.
+//! the list's skin) wakes nothing, so the result does not depend on the list's form. An active i is
+//! one whose new step began now (step_begin == ti_now). A woken j ends its step at the end of the
+//! shortest waking neighbour's step, and its opening half kick is corrected to that length.
 template <int Dim, class Mem>
 struct WakeUpPass {
     using Scalars = Kokkos::View<double*, Mem>;

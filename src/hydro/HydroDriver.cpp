@@ -394,8 +394,9 @@ void HydroDriver<Dim>::updateGhostsFor(FieldMask fields, const IndexView<>& rows
                 if (j >= n_local)
                     Kokkos::atomic_exchange(&needed(j - n_local), 1);
             };
-            // A Cells row at the ghosts' last positions could miss one that has come within
-            // reach since: all its candidates are flagged.
+            // A Cells row flags all its candidates, a superset of its neighbours. (The exact
+            // set would be its rows at the current positions, which refreshNeighbors sends
+            // every step: fewer ghosts to exchange; not done.)
             if (cells)
                 forEachStencilCandidate(list, rows(k), flag);
             else

@@ -3,19 +3,20 @@
 //!
 //! Every local particle i gets all j != i (locals and ghosts) that satisfy the criterion, in
 //! stencil cell order, then cell order (particle ID order within a cell): the same on every
-//! back end and rank count. The build always makes the bit form: it keeps the cell order of
-//! all particles, and row i holds one bit per candidate of its stencil (the particles of the
-//! cells within reach of i's cell), set where the candidate is a neighbour. At two cells per
+//! back end and rank count. The build makes the bit form (but for Cells): it keeps the cell
+//! order of all particles, and row i holds one bit per candidate of its stencil (the particles of
+//! the cells within reach of i's cell), set where the candidate is a neighbour. At two cells per
 //! radius the stencil holds ~3.7 candidates per listed pair, so a row takes about a ninth of
 //! the memory of 32-bit indices; decoding it costs the pair loops time (docs/performance.md).
 //! NeighborStorage::Indices expands the bits into compressed rows of indices once per build.
-//! Both forms visit the same pairs in the same order, so a run gives the same bits with either.
+//! Both stored forms visit the same pairs in the same order: a run gives the same bits with either.
 //! NeighborStorage::Cells keeps no rows: each traversal tests the stencil's candidates against
 //! the build's radii at the positions it is given, as SWIFT's cell pairs do. At the build's
-//! positions that is the same rows again; later it lists, in the same order, the pairs within
-//! the radii now, which include every pair within a support (the list's skin guarantees that
-//! for the stored forms too) and differ only by pairs outside both supports, where every pass
-//! adds +0.
+//! positions that is the same rows again; later it lists, in the same order, pairs within the
+//! radii now: every pair within the radii less twice the particles' largest move since the
+//! build, so every pair within a support (the driver's rebuild rule guarantees that for the
+//! stored forms too). The forms differ only by pairs outside both supports, where every pass
+//! adds +0 (but MFM's flux pass: docs/performance.md, "No list").
 #pragma once
 
 #include "Macros.hpp"
@@ -47,7 +48,7 @@ enum class NeighborStorage {
     Cells    //!< no rows, candidates tested at each traversal: the least memory, the slowest
 };
 
-//! Neighbours of particles [0, n_query), in one of the two forms of NeighborStorage.
+//! Neighbours of particles [0, n_query), in one of the forms of NeighborStorage.
 template <int Dim, class Space = ExecSpace>
 struct NeighborList {
     using Mem = typename Space::memory_space;
@@ -149,8 +150,8 @@ struct ListCursor {
 //! cells within the largest radius a pair can have of x_i now (StencilReach: skipping the
 //! others takes a third of the candidates). The test is the build's (NeighborList::fill's) to
 //! the bit, so at the build's positions the rows are the bit form's; later they hold every
-//! pair within the radii less the particles' largest move since the build. An empty cursor for
-//! the other forms.
+//! pair within the radii less twice the particles' largest move since the build. An empty
+//! cursor for the other forms.
 template <int Dim, class Space, class XView>
 struct CellCursor {
     const Index* cell_offsets; //!< the list's cell offsets
