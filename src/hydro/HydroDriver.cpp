@@ -222,6 +222,9 @@ void HydroDriver<Dim>::rebuildNeighbors(bool reorder) {
         _neighbors = buildNeighborList<Dim>(_particles.x, radius, n, total, grid, _criterion,
                                             _particles.id, _storage);
     }
+    // A Cells row's reach from the largest radius on any rank, not on this one: which skin
+    // pairs a row holds (MFM's flux pass reads them) must not depend on the decomposition.
+    _neighbors.max_radius = width;
     _x_built = VectorView<Dim>("billow::HydroDriver::xBuilt", n);
     Kokkos::deep_copy(_x_built, Kokkos::subview(_particles.x, std::make_pair(0, n), Kokkos::ALL));
     _h_built = ScalarView<>("billow::HydroDriver::hBuilt", n);

@@ -71,7 +71,7 @@ struct NeighborList {
     Kokkos::View<std::size_t*, Mem> row_words; //!< size n_query+1
     Kokkos::View<std::uint64_t*, Mem> words;   //!< the rows' bits
     Kokkos::View<double*, Mem> radius;         //!< Cells: the build's radius of each particle
-    double max_radius = 0.0;                   //!< Cells: the largest of them
+    double max_radius = 0.0; //!< Cells: the largest of them (HydroDriver: on any rank)
     NeighborCriterion criterion = NeighborCriterion::Gather; //!< Cells: the build's criterion
 
     //! Number of stored pairs.

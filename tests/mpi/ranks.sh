@@ -77,4 +77,12 @@ check_deck khi_sph_cells "$root_dir/inputs/khi/mcnally_2d.yaml" \
     --set hydro.neighbour_list=cells
 h5diff -q "$(last_snapshot khi_sph/1)" "$(last_snapshot khi_sph_cells/1)" /PartType0 /PartType0 ||
     fail "khi_sph: the run without a list differs from the run with one"
+# MFM's flux pass reads the skin pairs a Cells row holds at the current positions: the same on
+# every rank count too. (Each row's reach comes from the largest radius on any rank, so that
+# the skin pairs kept do not depend on the decomposition; this deck does not tell that from
+# the per-rank largest radius, which gave the same bits here.)
+check_deck khi_mfm_cells "$root_dir/inputs/khi/mcnally_2d.yaml" \
+    --set scene.initial_conditions.spacing=0.03125 --set analysis.khi=false \
+    --set hydro.scheme=mfm --set hydro.kernel=cubic_spline --set hydro.neighbours=20 \
+    --set hydro.neighbour_list=cells
 finish
