@@ -369,17 +369,6 @@ KOKKOS_INLINE_FUNCTION std::size_t listedCount(const NeighborList<Dim, Space>& l
     return count;
 }
 
-//! The pair loops' work in row i, without positions: its neighbours, or the candidates a Cells
-//! row tests.
-template <int Dim, class Space>
-KOKKOS_INLINE_FUNCTION std::size_t rowWork(const NeighborList<Dim, Space>& list, const Index i) {
-    if (list.storage != NeighborStorage::Cells)
-        return Impl::storedCount(list, i);
-    std::size_t count = 0;
-    forEachStencilCandidate(list, i, [&](Index) { ++count; });
-    return count;
-}
-
 namespace Impl {
 
 //! The rows of `list` as compressed rows of indices: (offsets, neighbours); `x` as
@@ -438,11 +427,12 @@ forEachCandidate(const double* xi, const double R_i, const int cell, const XView
     } while (rows.next());
 }
 
-//! Candidates in the stencil of the cell at coordinates `c` (i itself included).
-template <int Dim, class IView>
-KOKKOS_INLINE_FUNCTION std::size_t candidateCount(const int* c, const CellGrid<Dim>& grid,
+//! Candidates in the stencil of a cell, given by its coordinates or its linear index (i itself
+//! included).
+template <int Dim, class Cell, class IView>
+KOKKOS_INLINE_FUNCTION std::size_t candidateCount(const Cell& cell, const CellGrid<Dim>& grid,
                                                   const IView& cell_offsets) {
-    StencilRows<Dim> rows(grid, c);
+    StencilRows<Dim> rows(grid, cell);
     std::size_t count = 0;
     do {
         const int first = rows.firstCell(grid);
@@ -452,6 +442,15 @@ KOKKOS_INLINE_FUNCTION std::size_t candidateCount(const int* c, const CellGrid<D
 }
 
 } // namespace Impl
+
+//! The pair loops' work in row i, without positions: its neighbours, or the candidates a Cells
+//! row tests (its stencil's, less i).
+template <int Dim, class Space>
+KOKKOS_INLINE_FUNCTION std::size_t rowWork(const NeighborList<Dim, Space>& list, const Index i) {
+    if (list.storage != NeighborStorage::Cells)
+        return Impl::storedCount(list, i);
+    return Impl::candidateCount<Dim>(list.row_cell(i), list.grid, list.cell_offsets) - 1;
+}
 
 //! Builds the neighbour list of particles [0, n_query) against [0, n_total) of `x`.
 //! `radius` holds the search radius of all n_total particles; the grid must be made for the
