@@ -215,16 +215,12 @@ void HydroDriver<Dim>::rebuildNeighbors(bool reorder) {
     const Index total = _particles.nTotal();
     _neighbors = {}; // freed before the new list is built, which needs as much again
     {
-        // Held for the build only (a Cells list keeps it): afterwards a local's radius is
-        // factor h_built.
+        // Held for the build only: afterwards a local's radius is factor h_built.
         ScalarView<> radius("billow::HydroDriver::radius", total);
         Impl::searchRadius<Dim>(_particles.h, radius, total, factor);
         _neighbors = buildNeighborList<Dim>(_particles.x, radius, n, total, grid, _criterion,
                                             _particles.id, _storage);
     }
-    // A Cells row's reach from the largest radius on any rank, not on this one: which skin
-    // pairs a row holds (MFM's flux pass reads them) must not depend on the decomposition.
-    _neighbors.max_radius = width;
     _x_built = VectorView<Dim>("billow::HydroDriver::xBuilt", n);
     Kokkos::deep_copy(_x_built, Kokkos::subview(_particles.x, std::make_pair(0, n), Kokkos::ALL));
     _h_built = ScalarView<>("billow::HydroDriver::hBuilt", n);
@@ -387,8 +383,6 @@ void HydroDriver<Dim>::updateGhostsFor(FieldMask fields, const IndexView<>& rows
     // the stores are atomic, and the flags are the same whatever the order.
     Kokkos::View<int*, MemSpace> needed("billow::HydroDriver::neededGhosts", _halo.n_ghost);
     const auto list = _neighbors;
-    const auto x = _particles.x;
-    const bool cells = list.storage == NeighborStorage::Cells;
     const Index n_local = _particles.nLocal();
     Kokkos::parallel_for(
         "billow::HydroDriver::flagGhosts", Kokkos::RangePolicy<ExecSpace>(0, rows.extent(0)),
@@ -397,13 +391,7 @@ void HydroDriver<Dim>::updateGhostsFor(FieldMask fields, const IndexView<>& rows
                 if (j >= n_local)
                     Kokkos::atomic_exchange(&needed(j - n_local), 1);
             };
-            // A Cells row flags all its candidates, a superset of its neighbours. (The exact
-            // set would be its rows at the current positions, which refreshNeighbors sends
-            // every step: fewer ghosts to exchange; not done.)
-            if (cells)
-                forEachStencilCandidate(list, rows(k), flag);
-            else
-                forEachListed(list, x, rows(k), flag);
+            forEachListed(list, rows(k), flag);
         });
     ExecSpace().fence();
     const HaloSubset subset = haloSubset(_halo, needed);

@@ -10,13 +10,10 @@
 //! the memory of 32-bit indices; decoding it costs the pair loops time (docs/performance.md).
 //! NeighborStorage::Indices expands the bits into compressed rows of indices once per build.
 //! Both stored forms visit the same pairs in the same order: a run gives the same bits with either.
-//! NeighborStorage::Cells keeps no rows: each traversal tests the stencil's candidates against
-//! the build's radii at the positions it is given, as SWIFT's cell pairs do. At the build's
-//! positions that is the same rows again; later it lists, in the same order, pairs within the
-//! radii now: every pair within the radii less twice the particles' largest move since the
-//! build, so every pair within a support (the driver's rebuild rule guarantees that for the
-//! stored forms too). The forms differ only by pairs outside both supports, where every pass
-//! adds +0 (but MFM's flux pass: docs/performance.md, "No list").
+//! NeighborStorage::Cells keeps no rows: it keeps the build's positions and radii in cell order
+//! instead, and each traversal tests the stencil's candidates again, as SWIFT's cell pairs do.
+//! The test is the build's, on the build's values, so the rows are the bit form's for the
+//! list's whole life; the candidates stream through memory in cell order.
 #pragma once
 
 #include "Macros.hpp"
@@ -27,8 +24,6 @@
 #include "neighbors/StencilReach.hpp"
 
 #include <cstdint>
-#include <stdexcept>
-#include <string>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -45,7 +40,7 @@ enum class NeighborCriterion {
 enum class NeighborStorage {
     Indices, //!< 32-bit indices in compressed rows: the faster pair loops on CPUs
     Bits,    //!< a bit per stencil candidate: a list of ~1/7 the bytes, slower pair loops
-    Cells    //!< no rows, candidates tested at each traversal: the least memory, the slowest
+    Cells    //!< no rows, candidates tested at each traversal: the least memory, slower loops
 };
 
 //! Neighbours of particles [0, n_query), in one of the forms of NeighborStorage.
@@ -64,14 +59,17 @@ struct NeighborList {
 
     // Bits: row i is bits [0, 64 (row_words(i+1) - row_words(i))) of words from row_words(i)
     // on; bit t is set when the t-th candidate of its stencil is a neighbour. Cells: the
-    // candidates of row i's stencil that meet `criterion` with `radius` (Impl::CellCursor).
+    // candidates of row i's stencil that meet `criterion` at the build (Impl::CellCursor).
     Kokkos::View<Index*, Mem> cell_offsets;    //!< cell c: places [cell_offsets(c), (c+1))
     Kokkos::View<Index*, Mem> sorted;          //!< the particle at each place of the cell order
     Kokkos::View<int*, Mem> row_cell;          //!< cell of row i at the build
     Kokkos::View<std::size_t*, Mem> row_words; //!< size n_query+1
     Kokkos::View<std::uint64_t*, Mem> words;   //!< the rows' bits
-    Kokkos::View<double*, Mem> radius;         //!< Cells: the build's radius of each particle
-    double max_radius = 0.0; //!< Cells: the largest of them (HydroDriver: on any rank)
+    Kokkos::View<double* [Dim], Kokkos::LayoutLeft, Mem>
+        xs;                              //!< Cells: the build's position at each place
+    Kokkos::View<double*, Mem> rs;       //!< Cells: the build's radius at each place
+    Kokkos::View<Index*, Mem> row_place; //!< Cells: the place of row i in the cell order
+    double max_radius = 0.0;             //!< Cells: the largest radius
     NeighborCriterion criterion = NeighborCriterion::Gather; //!< Cells: the build's criterion
 
     //! Number of stored pairs.
@@ -81,7 +79,8 @@ struct NeighborList {
         return offsets.span() * sizeof(std::size_t) + neighbors.span() * sizeof(Index) +
                cell_offsets.span() * sizeof(Index) + sorted.span() * sizeof(Index) +
                row_cell.span() * sizeof(int) + row_words.span() * sizeof(std::size_t) +
-               words.span() * sizeof(std::uint64_t) + radius.span() * sizeof(double);
+               words.span() * sizeof(std::uint64_t) + xs.span() * sizeof(double) +
+               rs.span() * sizeof(double) + row_place.span() * sizeof(Index);
     }
 };
 
@@ -146,48 +145,47 @@ struct ListCursor {
 };
 
 //! Decodes one row of a Cells list, a batch of indices at a time: the candidates of the row's
-//! stencil, in list order, that meet the build's criterion at the positions `x`, among the
-//! cells within the largest radius a pair can have of x_i now (StencilReach: skipping the
-//! others takes a third of the candidates). The test is the build's (NeighborList::fill's) to
-//! the bit, so at the build's positions the rows are the bit form's; later they hold every
-//! pair within the radii less twice the particles' largest move since the build. An empty
-//! cursor for the other forms.
-template <int Dim, class Space, class XView>
+//! stencil, in list order, that met the build's criterion (NeighborList::fill's test, to the
+//! bit, on the same values), among the cells within the largest radius of x_i (StencilReach:
+//! the others hold none; skipping them takes a third of the candidates). The rows are the bit
+//! form's. An empty cursor for the other forms.
+template <int Dim, class Space>
 struct CellCursor {
     const Index* cell_offsets; //!< the list's cell offsets
     const Index* sorted;       //!< its cell order
-    const double* radius;      //!< the build's radii
-    const XView& x;            //!< the positions of the traversal
+    const double* rs;          //!< the build's radii in cell order
+    const double* xs;          //!< its positions in cell order, dimension by dimension
+    std::size_t xs_stride;     //!< from one dimension to the next
     CellGrid<Dim> grid;        //!< the list's grid
     StencilRows<Dim> stencil;  //!< the current stencil row
     StencilReach<Dim> reach;   //!< which of its cells can hold a pair
-    int c[Dim] = {};           //!< the row's cell at the build
+    int c[Dim] = {};           //!< the row's cell
     Index i = 0;               //!< the row
-    double xi[Dim] = {};       //!< its position
+    double xi[Dim] = {};       //!< its position at the build
     double R_i = 0.0;          //!< its radius
     bool symmetric = false;    //!< NeighborCriterion::Symmetric
     bool wraps = false;        //!< separations of nearest images (as the build's)
     bool done = true;          //!< past the stencil's last row
     Index k = 0, end = 0;      //!< the next candidate's place; the end of its stencil row
 
-    KOKKOS_INLINE_FUNCTION CellCursor(const NeighborList<Dim, Space>& list, const XView& x_,
-                                      const Index i_)
-        : cell_offsets(list.cell_offsets.data()), sorted(list.sorted.data()),
-          radius(list.radius.data()), x(x_), grid(list.grid), i(i_) {
+    KOKKOS_INLINE_FUNCTION CellCursor(const NeighborList<Dim, Space>& list, const Index i_)
+        : cell_offsets(list.cell_offsets.data()), sorted(list.sorted.data()), rs(list.rs.data()),
+          xs(list.xs.data()), xs_stride(list.xs.stride_1()), grid(list.grid), i(i_) {
         if (list.storage != NeighborStorage::Cells)
             return;
         int cell = list.row_cell(i);
+        const Index place = list.row_place(i);
         for (int d = 0; d < Dim; ++d) {
             c[d] = cell % grid.n[d];
             cell /= grid.n[d];
-            xi[d] = x(i, d);
+            xi[d] = xs[place + d * xs_stride];
         }
         stencil = StencilRows<Dim>(grid, c);
         wraps = grid.stencilWraps(c);
-        R_i = radius[i];
+        R_i = rs[place];
         symmetric = list.criterion == NeighborCriterion::Symmetric;
         const double R_pair = symmetric && list.max_radius > R_i ? list.max_radius : R_i;
-        reach = StencilReach<Dim>(grid, c, xi, R_pair);
+        reach.aim(grid, c, xi, R_pair);
         done = false;
         enterStencilRow();
     }
@@ -201,7 +199,7 @@ struct CellCursor {
             const int u1 = u0 + stencil.rowCells() - 1;
             int lo = u0, hi = u1;
             if (reach.active) {
-                const double gap2 = reach.rowGap2(grid, stencil, c);
+                const double gap2 = reach.rowGap2(stencil, c);
                 if (!(gap2 < reach.R2))
                     continue;
                 int first, last;
@@ -236,15 +234,15 @@ struct CellCursor {
             const Index* place = sorted + k;
             int inside[kChunk];
             for (Index t = 0; t < m; ++t) {
-                const Index j = place[t];
                 double r2 = 0.0;
                 for (int d = 0; d < Dim; ++d) {
-                    const double dx = Wraps ? grid.separation(xi[d] - x(j, d), d) : xi[d] - x(j, d);
+                    const double x_k = xs[k + t + d * xs_stride];
+                    const double dx = Wraps ? grid.separation(xi[d] - x_k, d) : xi[d] - x_k;
                     r2 += dx * dx;
                 }
-                const double R_j = radius[j];
+                const double R_j = rs[k + t];
                 const double R = symmetric & (R_j > R_i) ? R_j : R_i;
-                inside[t] = (r2 < R * R) & (j != i);
+                inside[t] = (r2 < R * R) & (place[t] != i);
             }
             for (Index t = 0; t < m; ++t) {
                 batch[out] = place[t];
@@ -277,17 +275,16 @@ struct CellCursor {
 
 //! Calls visit_span(row, n) for consecutive runs row[0, n) of the neighbours of row i, in list
 //! order: an index row is one run, a bit-form or Cells row is decoded into a batch of indices
-//! at a time (a Cells row against the positions `x`, which the other forms do not read).
+//! at a time.
 //! Visiting a decoded batch in the same loop as an index row keeps the decoder's state and its
 //! mispredicted branches (a word's last bit, a stencil row's end) apart from the pair loop:
 //! interleaved, they would cost it its registers and the pair work in flight. Always inlined:
 //! called, the pass' accumulator would live in memory, behind the visitor's reference. The
 //! form is a run-time choice, one predictable branch per row: as a template parameter it
 //! would double every pass' instantiations for a knob that changes no result.
-template <int Dim, class Space, class XView, class VisitSpan>
+template <int Dim, class Space, class VisitSpan>
 KOKKOS_FORCEINLINE_FUNCTION void forEachListedRun(const NeighborList<Dim, Space>& list,
-                                                  const XView& x, const Index i,
-                                                  const VisitSpan& visit_span) {
+                                                  const Index i, const VisitSpan& visit_span) {
 #if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)
     constexpr int kBatch = 64; // a word at a time: a device thread's local memory is slow
 #else
@@ -295,7 +292,7 @@ KOKKOS_FORCEINLINE_FUNCTION void forEachListedRun(const NeighborList<Dim, Space>
 #endif
     const NeighborStorage storage = list.storage;
     Impl::ListCursor<Dim, Space> bits(list, i);
-    Impl::CellCursor<Dim, Space, XView> cells(list, x, i);
+    Impl::CellCursor<Dim, Space> cells(list, i);
     Index batch[kBatch];
     const Index* row = batch;
     int n;
@@ -316,29 +313,14 @@ KOKKOS_FORCEINLINE_FUNCTION void forEachListedRun(const NeighborList<Dim, Space>
     }
 }
 
-//! Calls visit(j) for each neighbour j of row i, in list order (`x` as forEachListedRun's).
-template <int Dim, class Space, class XView, class Visit>
-KOKKOS_FORCEINLINE_FUNCTION void forEachListed(const NeighborList<Dim, Space>& list, const XView& x,
-                                               const Index i, const Visit& visit) {
-    forEachListedRun(list, x, i, [&](const Index* row, const int n) {
+//! Calls visit(j) for each neighbour j of row i, in list order.
+template <int Dim, class Space, class Visit>
+KOKKOS_FORCEINLINE_FUNCTION void forEachListed(const NeighborList<Dim, Space>& list, const Index i,
+                                               const Visit& visit) {
+    forEachListedRun(list, i, [&](const Index* row, const int n) {
         for (int k = 0; k < n; ++k)
             visit(row[k]);
     });
-}
-
-//! Calls visit(j) for every candidate j != i of row i's stencil (a bit-form or Cells list), in
-//! list order: a superset of the row's neighbours at any positions of the list's lifetime.
-template <int Dim, class Space, class Visit>
-KOKKOS_INLINE_FUNCTION void forEachStencilCandidate(const NeighborList<Dim, Space>& list,
-                                                    const Index i, const Visit& visit) {
-    StencilRows<Dim> rows(list.grid, list.row_cell(i));
-    do {
-        const int first = rows.firstCell(list.grid);
-        for (Index k = list.cell_offsets(first); k < list.cell_offsets(first + rows.rowCells());
-             ++k)
-            if (list.sorted(k) != i)
-                visit(list.sorted(k));
-    } while (rows.next());
 }
 
 namespace Impl {
@@ -355,14 +337,14 @@ KOKKOS_INLINE_FUNCTION std::size_t storedCount(const NeighborList<Dim, Space>& l
 }
 } // namespace Impl
 
-//! Number of neighbours of row i (`x` as forEachListedRun's).
-template <int Dim, class Space, class XView>
-KOKKOS_INLINE_FUNCTION std::size_t listedCount(const NeighborList<Dim, Space>& list, const XView& x,
+//! Number of neighbours of row i.
+template <int Dim, class Space>
+KOKKOS_INLINE_FUNCTION std::size_t listedCount(const NeighborList<Dim, Space>& list,
                                                const Index i) {
     if (list.storage != NeighborStorage::Cells)
         return Impl::storedCount(list, i);
     std::size_t count = 0;
-    Impl::CellCursor<Dim, Space, XView> cursor(list, x, i);
+    Impl::CellCursor<Dim, Space> cursor(list, i);
     Index batch[64];
     for (int n = cursor.template fill<64>(batch); n > 0; n = cursor.template fill<64>(batch))
         count += n;
@@ -371,17 +353,16 @@ KOKKOS_INLINE_FUNCTION std::size_t listedCount(const NeighborList<Dim, Space>& l
 
 namespace Impl {
 
-//! The rows of `list` as compressed rows of indices: (offsets, neighbours); `x` as
-//! forEachListedRun's.
-template <int Dim, class Space, class XView>
+//! The rows of `list` as compressed rows of indices: (offsets, neighbours).
+template <int Dim, class Space>
 std::pair<Kokkos::View<std::size_t*, typename Space::memory_space>,
           Kokkos::View<Index*, typename Space::memory_space>>
-expandRows(const NeighborList<Dim, Space>& list, const XView& x) {
+expandRows(const NeighborList<Dim, Space>& list) {
     using Mem = typename Space::memory_space;
     Kokkos::View<std::size_t*, Mem> offsets("billow::NeighborList::offsets", list.n_query + 1);
     Kokkos::parallel_for(
         "billow::NeighborList::expandCount", Kokkos::RangePolicy<Space>(0, list.n_query),
-        KOKKOS_LAMBDA(const Index i) { offsets(i + 1) = listedCount(list, x, i); });
+        KOKKOS_LAMBDA(const Index i) { offsets(i + 1) = listedCount(list, i); });
     const std::size_t pairs = countsToOffsets<Space>("billow::NeighborList::expandScan", offsets);
     Kokkos::View<Index*, Mem> neighbors(
         Kokkos::view_alloc("billow::NeighborList::neighbors", Kokkos::WithoutInitializing), pairs);
@@ -389,7 +370,7 @@ expandRows(const NeighborList<Dim, Space>& list, const XView& x) {
         "billow::NeighborList::expandFill", Kokkos::RangePolicy<Space>(0, list.n_query),
         KOKKOS_LAMBDA(const Index i) {
             std::size_t k = offsets(i);
-            forEachListed(list, x, i, [&](const Index j) { neighbors(k++) = j; });
+            forEachListed(list, i, [&](const Index j) { neighbors(k++) = j; });
         });
     Space().fence();
     return {offsets, neighbors};
@@ -457,8 +438,7 @@ KOKKOS_INLINE_FUNCTION std::size_t rowWork(const NeighborList<Dim, Space>& list,
 //! largest of them (CellGrid::make's `radius`), and along a dimension where it wraps the
 //! positions must lie in the period (wrapped into the box). With particle IDs `ids`, each row is
 //! ordered by stencil cell then ID: the same on every rank count, given the same grid, so the
-//! gather sums are the same bits however the particles are distributed. A Cells list keeps
-//! `radius` itself (not a copy): the caller must leave it unchanged.
+//! gather sums are the same bits however the particles are distributed.
 template <int Dim, class Space = ExecSpace>
 NeighborList<Dim, Space>
 buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space>& x,
@@ -497,22 +477,9 @@ buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space
             if (keep_bits)
                 row_words(i + 1) = (Impl::candidateCount<Dim>(c, grid, cell_offsets) + 63) / 64;
         });
-    if (!keep_bits) {
-        list.storage = NeighborStorage::Cells;
-        list.radius = radius;
-        list.criterion = criterion;
-        Kokkos::parallel_reduce(
-            "billow::NeighborList::maxRadius", Kokkos::RangePolicy<Space>(0, n_total),
-            KOKKOS_LAMBDA(const Index j, double& m) { m = radius(j) > m ? radius(j) : m; },
-            Kokkos::Max<double>(list.max_radius));
-        Kokkos::parallel_reduce(
-            "billow::NeighborList::countCells", Kokkos::RangePolicy<Space>(0, n_query),
-            KOKKOS_LAMBDA(const Index i, std::size_t& pairs) { pairs += listedCount(list, x, i); },
-            list.n_pairs);
-        Space().fence();
-        return list;
-    }
-    Kokkos::View<double* [Dim], Mem> xs(
+    // The candidates' positions and radii in cell order: the fill pass streams through them,
+    // and a Cells list keeps them for its traversals.
+    Kokkos::View<double* [Dim], Kokkos::LayoutLeft, Mem> xs(
         Kokkos::view_alloc("billow::NeighborList::xs", Kokkos::WithoutInitializing), n_total);
     Kokkos::View<double*, Mem> rs(
         Kokkos::view_alloc("billow::NeighborList::rs", Kokkos::WithoutInitializing), n_total);
@@ -524,6 +491,32 @@ buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space
                 xs(k, d) = x(j, d);
             rs(k) = radius(j);
         });
+    if (!keep_bits) {
+        list.storage = NeighborStorage::Cells;
+        list.xs = xs;
+        list.rs = rs;
+        list.criterion = criterion;
+        list.row_place = Kokkos::View<Index*, Mem>(
+            Kokkos::view_alloc("billow::NeighborList::rowPlace", Kokkos::WithoutInitializing),
+            n_query);
+        const auto row_place = list.row_place;
+        Kokkos::parallel_for(
+            "billow::NeighborList::rowPlace", Kokkos::RangePolicy<Space>(0, n_total),
+            KOKKOS_LAMBDA(const Index k) {
+                if (sorted(k) < n_query)
+                    row_place(sorted(k)) = k;
+            });
+        Kokkos::parallel_reduce(
+            "billow::NeighborList::maxRadius", Kokkos::RangePolicy<Space>(0, n_total),
+            KOKKOS_LAMBDA(const Index k, double& m) { m = rs(k) > m ? rs(k) : m; },
+            Kokkos::Max<double>(list.max_radius));
+        Kokkos::parallel_reduce(
+            "billow::NeighborList::countCells", Kokkos::RangePolicy<Space>(0, n_query),
+            KOKKOS_LAMBDA(const Index i, std::size_t& pairs) { pairs += listedCount(list, i); },
+            list.n_pairs);
+        Space().fence();
+        return list;
+    }
     const std::size_t n_words = countsToOffsets<Space>("billow::NeighborList::scan", row_words);
     list.words = Kokkos::View<std::uint64_t*, Mem>(
         Kokkos::view_alloc("billow::NeighborList::words", Kokkos::WithoutInitializing), n_words);
@@ -568,7 +561,7 @@ buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space
         NeighborList<Dim, Space> indexed;
         indexed.n_query = n_query;
         indexed.grid = grid; // the pair loops' nearest images
-        std::tie(indexed.offsets, indexed.neighbors) = Impl::expandRows(list, x);
+        std::tie(indexed.offsets, indexed.neighbors) = Impl::expandRows(list);
         // Counted from the decoded rows, not copied from the fill's count: the two must agree.
         indexed.n_pairs = indexed.neighbors.extent(0);
         return indexed;
@@ -583,15 +576,10 @@ struct ListedRows {
     std::vector<Index> neighbors;     //!< neighbour indices, row by row, in list order
 };
 
-//! Decodes every row of `list` (on its own back end) into ListedRows; a Cells list's rows at the
-//! positions `x` (locals and ghosts).
+//! Decodes every row of `list` (on its own back end) into ListedRows.
 template <int Dim, class Space>
-ListedRows listedRows(const NeighborList<Dim, Space>& list,
-                      const Kokkos::View<double* [Dim], typename Space::memory_space>& x = {}) {
-    if (list.storage == NeighborStorage::Cells && x.extent(0) < list.sorted.extent(0))
-        throw std::invalid_argument("listedRows: a Cells list needs the positions of all " +
-                                    std::to_string(list.sorted.extent(0)) + " particles");
-    const auto rows = Impl::expandRows(list, x);
+ListedRows listedRows(const NeighborList<Dim, Space>& list) {
+    const auto rows = Impl::expandRows(list);
     const auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), rows.first);
     const auto neighbors = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), rows.second);
     ListedRows listed;

@@ -91,7 +91,7 @@ accumulateRow(const NeighborList<Dim, Space>& list, const XView& x, const Pass& 
         // The terms of kLanes neighbours first, in a loop without branches that the compiler
         // vectorises, then their sums in list order: the same sums, to the bit, as one pair at
         // a time.
-        forEachListedRun(list, x, i, [&](const Index* row, const int n) {
+        forEachListedRun(list, i, [&](const Index* row, const int n) {
             for (int first = 0; first < n; first += kLanes) {
                 const int lanes = n - first < kLanes ? n - first : kLanes;
                 typename Pass::template Lanes<kLanes> terms;
@@ -104,7 +104,7 @@ accumulateRow(const NeighborList<Dim, Space>& list, const XView& x, const Pass& 
             }
         });
     } else {
-        forEachListed(list, x, i, [&](const Index j) {
+        forEachListed(list, i, [&](const Index j) {
             pass.interact(i, j, pairGeometry<Dim>(xi, x, j, grid), acc);
         });
     }

@@ -1,5 +1,5 @@
-//! \brief Which cells of a stencil can hold a neighbour of a particle that has moved since the
-//! cell sort: the distance from its position now to each cell's box, for the Cells list.
+//! \brief Which cells of a stencil can hold a neighbour of a particle: the distance from its
+//! position to each cell's box, for the Cells list.
 #pragma once
 
 #include "Math.hpp"
@@ -7,74 +7,83 @@
 
 namespace billow {
 
-//! The reach R of particle i around its position now, x_i, over the stencil of the cell c it
-//! was sorted into. A cell whose box lies R or farther from x_i held no candidate within R of
-//! x_i at the sort, and holds none within R - d now if the particles have moved by d at most
-//! since (the driver rebuilds before d uses up the skin). The boxes are the binning's: along a
-//! dimension that does not wrap, the edge cells reach to infinity, as CellGrid::coord clamps.
-//! Where a dimension wraps with a stencil as wide as the grid, the distance to a cell has no
-//! one image, and every cell is kept.
+//! The reach R of particle i around its position x_i, over the stencil of the cell c the sort
+//! put it in: a cell whose box lies R or farther from x_i holds no candidate within R of x_i
+//! (positions of the sort). The boxes are the binning's: along a dimension that does not wrap,
+//! the edge cells reach to infinity, as CellGrid::coord clamps. Where a dimension wraps with a
+//! stencil as wide as the grid, the distance to a cell has no one image, and every cell is
+//! kept. From a position outside c it keeps these cells and perhaps more: a row's middle cell
+//! is never skipped.
 template <int Dim>
 struct StencilReach {
-    double t[Dim] = {};    //!< x_i in cells, from the lower edge of c (the nearest image)
-    double size[Dim] = {}; //!< the cells' edges
-    double R2 = 0.0;       //!< R^2, widened against rounding (keeping a cell costs nothing)
-    bool active = false;   //!< false: every cell is kept
+    //! The widest stencil whose distances it keeps: 4 cells either way (the driver's is 2).
+    static constexpr int kHalf = 4;
+    //! The squared distance from x_i to the cells at offset o - kHalf from c, per dimension:
+    //! computed once per row, each stencil row then adds two of them (the distances and the
+    //! clip per stencil row took half the cursor's time).
+    double g2[Dim][2 * kHalf + 1];
+    double R2;   //!< R^2, widened against rounding (keeping a cell costs nothing)
+    bool active; //!< false: every cell is kept
 
-    StencilReach() = default;
-    //! The reach R around `xi` of the stencil of cell `c`.
-    KOKKOS_INLINE_FUNCTION StencilReach(const CellGrid<Dim>& grid, const int* c, const double* xi,
-                                        const double R) {
+    //! Aims the reach at R around `xi` over the stencil of cell `c` (in place: the cursor of
+    //! every row holds one, and a stored list's rows never aim theirs).
+    KOKKOS_INLINE_FUNCTION void aim(const CellGrid<Dim>& grid, const int* c, const double* xi,
+                                    const double R) {
         active = true;
+        double smallest = 1e300;
         for (int d = 0; d < Dim; ++d) {
-            size[d] = 1.0 / grid.inv_size[d];
-            t[d] = (xi[d] - grid.lo[d]) * grid.inv_size[d] - c[d];
-            if (grid.period[d] > 0.0) {
-                t[d] -= grid.n[d] * math::nearbyint(t[d] / grid.n[d]);
-                active = active && grid.n[d] > 2 * grid.reach[d] + 2;
+            active = active && grid.reach[d] <= kHalf &&
+                     (grid.period[d] == 0.0 || grid.n[d] > 2 * grid.reach[d] + 2);
+            const double size = 1.0 / grid.inv_size[d];
+            smallest = size < smallest ? size : smallest;
+            // x_i in cells from the lower edge of c (of the nearest image where d wraps).
+            double t = (xi[d] - grid.lo[d]) * grid.inv_size[d] - c[d];
+            if (grid.period[d] > 0.0)
+                t -= grid.n[d] * math::nearbyint(t / grid.n[d]);
+            // Every entry, the stencil's and past it: nothing read is left unset.
+            for (int o = 0; o <= 2 * kHalf; ++o) {
+                const double g = gap(grid, d, c[d] - kHalf + o, c[d], t) * size;
+                g2[d][o] = g * g;
             }
         }
-        const double widened = R * (1.0 + 1e-9);
+        // Relative to R, and to the cells' size for the rounding of x_i in cell units.
+        const double widened = R * (1.0 + 1e-9) + 1e-9 * smallest;
         R2 = widened * widened;
     }
 
-    //! The distance in cells along d from x_i to the cells at unwrapped coordinate s of a
-    //! stencil around c[d].
-    KOKKOS_INLINE_FUNCTION double gap(const CellGrid<Dim>& grid, const int d, const int s,
-                                      const int c) const {
+    //! The distance in cells along d from t (x_i in cells from c's lower edge) to the cells at
+    //! unwrapped coordinate s of a stencil around c (d's own).
+    KOKKOS_INLINE_FUNCTION static double gap(const CellGrid<Dim>& grid, const int d, const int s,
+                                             const int c, const double t) {
         const bool wraps = grid.period[d] > 0.0;
         const double lower = !wraps && s <= 0 ? -1e300 : double(s - c);
         const double upper = !wraps && s >= grid.n[d] - 1 ? 1e300 : double(s - c + 1);
-        return lower > t[d] ? lower - t[d] : (t[d] > upper ? t[d] - upper : 0.0);
+        return lower > t ? lower - t : (t > upper ? t - upper : 0.0);
     }
 
     //! The squared distance from x_i to the current row of `rows` (the stencil of c) along
     //! dimensions 1 .. Dim-1.
-    KOKKOS_INLINE_FUNCTION double rowGap2(const CellGrid<Dim>& grid, const StencilRows<Dim>& rows,
-                                          const int* c) const {
+    KOKKOS_INLINE_FUNCTION double rowGap2(const StencilRows<Dim>& rows, const int* c) const {
         double gap2 = 0.0;
-        for (int d = 1; d < Dim; ++d) {
-            const double g = gap(grid, d, rows.s[d], c[d]) * size[d];
-            gap2 += g * g;
-        }
+        for (int d = 1; d < Dim; ++d)
+            gap2 += g2[d][rows.s[d] - c[d] + kHalf];
         return gap2;
     }
 
     //! The unwrapped x cells [first, last] within reach in a row at squared distance `gap2`
-    //! (< R2) along the other dimensions; c0 = c[0].
+    //! (< R2) along the other dimensions; c0 = c[0]. The distances grow away from c0 either
+    //! way, so the cells out of reach are the outermost: counted without a branch.
     KOKKOS_INLINE_FUNCTION void xCells(const CellGrid<Dim>& grid, const int c0, const double gap2,
                                        int& first, int& last) const {
-        const double half = math::sqrt(R2 - gap2) * grid.inv_size[0];
-        // Cells [q, q + 1) from c's lower edge meeting (t - half, t + half); the bounds are
-        // clamped first, as a far position's cell offsets would not fit in an int.
-        const double lo = t[0] - half < -1e9 ? -1e9 : t[0] - half;
-        const double hi = t[0] + half > 1e9 ? 1e9 : t[0] + half;
-        first = c0 + static_cast<int>(math::floor(lo));
-        last = c0 - static_cast<int>(math::floor(-hi)) - 1;
-        if (grid.period[0] == 0.0) { // the edge cells reach to infinity
-            first = first > grid.n[0] - 1 ? grid.n[0] - 1 : first;
-            last = last < 0 ? 0 : last;
+        const double rest = R2 - gap2;
+        const int r = grid.reach[0];
+        int below = 0, above = 0;
+        for (int o = 1; o <= kHalf; ++o) {
+            below += o <= r && g2[0][kHalf - o] >= rest ? 1 : 0;
+            above += o <= r && g2[0][kHalf + o] >= rest ? 1 : 0;
         }
+        first = c0 - r + below;
+        last = c0 + r - above;
     }
 };
 

@@ -29,8 +29,8 @@ same_results one two
 OMP_NUM_THREADS=2 "$billow" run "${small[@]}" --set hydro.neighbour_list=bits \
     --set output.directory=bits > bits.log || fail "run with a bit list failed: $(cat bits.log)"
 same_results one bits
-# A Cells list tests each pass' stencil candidates at the current positions: the pairs inside
-# a support are the same, in the same order, and the rest add +0, so again the same bits.
+# A Cells list tests each pass' stencil candidates again, on the build's positions: the same
+# rows, so again the same bits.
 OMP_NUM_THREADS=2 "$billow" run "${small[@]}" --set hydro.neighbour_list=cells \
     --set output.directory=cells > cells.log || fail "run with a Cells list failed: $(cat cells.log)"
 same_results one cells
@@ -47,11 +47,10 @@ OMP_NUM_THREADS=2 "$billow" run "${small[@]}" "${mfm[@]}" --set hydro.neighbour_
     --set output.directory=mfm_bits > mfm_bits.log ||
     fail "MFM run with a bit list failed: $(cat mfm_bits.log)"
 same_results mfm_one mfm_bits
-# Not for MFM: its flux pass takes the signal velocity over the list's skin pairs too, which a
-# Cells row holds at the current positions (docs/performance.md, "No list"). It runs.
 OMP_NUM_THREADS=2 "$billow" run "${small[@]}" "${mfm[@]}" --set hydro.neighbour_list=cells \
     --set output.directory=mfm_cells > mfm_cells.log ||
     fail "MFM run with a Cells list failed: $(cat mfm_cells.log)"
+same_results mfm_one mfm_cells
 # A snapshot is a valid IC file: restart from it with the same deck.
 # Without time.begin the run continues at the snapshot's Time (2.0).
 "$billow" run "${small[@]}" --set output.directory=again \

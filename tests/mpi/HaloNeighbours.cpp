@@ -53,7 +53,7 @@ ParticleSet<Dim> slice(const HostParticles<Dim>& all, Index first, Index last) {
 // Each row of `driver`'s list as the IDs of its neighbours, in list order, keyed by row ID.
 template <int Dim>
 std::map<ParticleId, std::vector<ParticleId>> rowsById(const HydroDriver<Dim>& driver) {
-    const ListedRows listed = listedRows(driver.neighbors(), driver.particles().x);
+    const ListedRows listed = listedRows(driver.neighbors());
     const auto& offsets = listed.offsets;
     const auto& neighbors = listed.neighbors;
     const auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), driver.particles().id);
@@ -200,22 +200,13 @@ void checkGhostsOfSomeRows(const NeighborStorage storage) {
 
     // The ghosts the rows need, from the decoded list (the decoder itself is checked against
     // a stencil enumeration in tests/unit/NeighborList.cpp): this checks the flagging and the
-    // subset exchange. A Cells row needs every ghost among its stencil's candidates: one at
-    // its last position could have come within reach since.
+    // subset exchange.
     std::vector<bool> needed(driver.particles().nGhost(), false);
-    const auto mark = [&](const Index j) {
-        if (j >= n_local)
-            needed[j - n_local] = true;
-    };
-    if (storage == NeighborStorage::Cells) {
-        for (const Index i : chosen)
-            forEachStencilCandidate(driver.neighbors(), i, mark);
-    } else {
-        const ListedRows listed = listedRows(driver.neighbors(), driver.particles().x);
-        for (const Index i : chosen)
-            for (std::size_t k = listed.offsets[i]; k < listed.offsets[i + 1]; ++k)
-                mark(listed.neighbors[k]);
-    }
+    const ListedRows listed = listedRows(driver.neighbors());
+    for (const Index i : chosen)
+        for (std::size_t k = listed.offsets[i]; k < listed.offsets[i + 1]; ++k)
+            if (listed.neighbors[k] >= n_local)
+                needed[listed.neighbors[k] - n_local] = true;
     const HostParticles<3> mine(driver.particles());
     std::size_t wrong = 0, stale = 0, n_needed = 0;
     for (Index g = 0; g < driver.particles().nGhost(); ++g) {

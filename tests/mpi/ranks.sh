@@ -6,7 +6,7 @@
 # come out bitwise equal; only the global totals (summed per rank, then in rank order) may
 # differ in the last bits. Decks: the 3D Sod tube (SPH, global steps) and the 2D KHI of McNally
 # et al. with SPH (Cullen-Dehnen, time-dependent conduction, block steps with the wake-up
-# limiter) and with MFM (block steps), 20 steps each, SPH's also without a list
+# limiter) and with MFM (block steps), 20 steps each, both also without a list
 # (hydro.neighbour_list: cells), and the Sod tube again from the first
 # 1-rank snapshot as IC file, which each rank reads its share of in parallel. Snapshots are
 # written collectively (parallel HDF5); yt reads the 4-rank Sod snapshot.
@@ -69,20 +69,19 @@ check_deck khi_sph "$root_dir/inputs/khi/mcnally_2d.yaml" \
 check_deck khi_mfm "$root_dir/inputs/khi/mcnally_2d.yaml" \
     --set scene.initial_conditions.spacing=0.03125 --set analysis.khi=false \
     --set hydro.scheme=mfm --set hydro.kernel=cubic_spline --set hydro.neighbours=20
-# Without a list (each pass tests its stencil's candidates; a pass over the active rows
-# exchanges every ghost among their candidates): the same bits on every rank count, and the
-# same as the list's.
+# Without a list (each pass tests its stencil's candidates again, on the build's positions):
+# the same bits on every rank count, and the same as the list's.
 check_deck khi_sph_cells "$root_dir/inputs/khi/mcnally_2d.yaml" \
     --set scene.initial_conditions.spacing=0.03125 --set analysis.khi=false \
     --set hydro.neighbour_list=cells
 h5diff -q "$(last_snapshot khi_sph/1)" "$(last_snapshot khi_sph_cells/1)" /PartType0 /PartType0 ||
     fail "khi_sph: the run without a list differs from the run with one"
-# MFM's flux pass reads the skin pairs a Cells row holds at the current positions: the same on
-# every rank count too. (Each row's reach comes from the largest radius on any rank, so that
-# the skin pairs kept do not depend on the decomposition; this deck does not tell that from
-# the per-rank largest radius, which gave the same bits here.)
+# MFM's flux pass reads the list's skin pairs too (its signal velocity): a Cells row holds the
+# same ones as the stored rows.
 check_deck khi_mfm_cells "$root_dir/inputs/khi/mcnally_2d.yaml" \
     --set scene.initial_conditions.spacing=0.03125 --set analysis.khi=false \
     --set hydro.scheme=mfm --set hydro.kernel=cubic_spline --set hydro.neighbours=20 \
     --set hydro.neighbour_list=cells
+h5diff -q "$(last_snapshot khi_mfm/1)" "$(last_snapshot khi_mfm_cells/1)" /PartType0 /PartType0 ||
+    fail "khi_mfm: the run without a list differs from the run with one"
 finish

@@ -142,12 +142,13 @@ TEST(StencilRows, WrapsVisitingEachCellWithinReachOnce) {
 // that wrap).
 std::vector<std::array<int, 3>> cellsInReach(const CellGrid<3>& g, const int* c, const double* xi,
                                              double R) {
-    const StencilReach<3> reach(g, c, xi, R);
+    StencilReach<3> reach;
+    reach.aim(g, c, xi, R);
     std::vector<std::array<int, 3>> kept;
     StencilRows<3> rows(g, c);
     do {
         const int u0 = rows.lo[0], u1 = rows.hi[0];
-        const double gap2 = reach.rowGap2(g, rows, c);
+        const double gap2 = reach.rowGap2(rows, c);
         if (!(gap2 < reach.R2))
             continue;
         int first, last;
@@ -169,12 +170,16 @@ TEST(StencilReach, KeepsTheCellsWhoseBoxesLieWithinReach) {
     // two axes have |q| = 2 (2 x 1.5^2 > 4), so 125 - 44 cells are kept.
     const double centre[3] = {10.5, 10.5, 10.5};
     EXPECT_EQ(cellsInReach(g, c, centre, 2.0).size(), 81u);
-    // From anywhere in and around the cell (a particle moved since the sort), exactly the cells
-    // whose boxes [q, q + 1) lie nearer than R.
+    // From anywhere in the cell (where the sort put x_i), exactly the cells whose boxes
+    // [q, q + 1) lie nearer than R; from around it, those and maybe more (a cell of the
+    // stencil's middle column is never skipped).
     std::mt19937 random(5);
-    std::uniform_real_distribution<double> at(9.7, 11.3);
-    for (int trial = 0; trial < 200; ++trial) {
-        const double xi[3] = {at(random), at(random), at(random)};
+    std::uniform_real_distribution<double> inside(10.0, 11.0), around(9.7, 11.3);
+    for (int trial = 0; trial < 400; ++trial) {
+        const bool in_cell = trial < 200;
+        double xi[3];
+        for (double& x : xi)
+            x = in_cell ? inside(random) : around(random);
         const double R = 1.5 + 0.25 * (trial % 3);
         std::vector<std::array<int, 3>> expected;
         for (int qx = -2; qx <= 2; ++qx)
@@ -190,13 +195,18 @@ TEST(StencilReach, KeepsTheCellsWhoseBoxesLieWithinReach) {
                     if (d2 < R * R)
                         expected.push_back({qx, qy, qz});
                 }
-        EXPECT_EQ(cellsInReach(g, c, xi, R), expected) << "trial " << trial;
+        const auto kept = cellsInReach(g, c, xi, R);
+        if (in_cell)
+            EXPECT_EQ(kept, expected) << "trial " << trial;
+        else
+            EXPECT_TRUE(std::includes(kept.begin(), kept.end(), expected.begin(), expected.end()))
+                << "trial " << trial;
     }
 }
 
 TEST(StencilReach, EdgeCellsOfAnOpenGridReachToInfinity) {
-    // A particle sorted into the top x cell of an open grid and moved 5 cells beyond it: that
-    // cell's clamped positions may lie next to it, so the cell stays in reach.
+    // A particle 5 cells beyond the top x cell of an open grid, clamped into it: that cell's
+    // clamped positions may lie next to it, so the cell stays in reach.
     const kernels::Vec<3> lo{{0.0, 0.0, 0.0}}, hi{{20.0, 20.0, 20.0}};
     const auto g = CellGrid<3>::make(lo, hi, 2.0, 1 << 20, 2, 0u);
     const int c[3] = {19, 10, 10};

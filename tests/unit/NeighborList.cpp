@@ -59,7 +59,7 @@ std::vector<Pair> billowPairs(ParticleSet<Dim>& p, const Box<Dim>& box, const Sc
     const auto grid = CellGrid<Dim>::make(layout.lo, layout.hi, width, 1 << 22, 2, wrap);
     auto list = buildNeighborList<Dim, Space>(p.x, radius, p.nLocal(), total, grid, s.criterion, {},
                                               storage);
-    const ListedRows rows = listedRows(list, p.x);
+    const ListedRows rows = listedRows(list);
     const auto& offsets = rows.offsets;
     const auto& nbrs = rows.neighbors;
     const auto source = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.source);
@@ -228,8 +228,7 @@ TEST(NeighborList, MatchesBruteForce2dLatticePeriodicMixedH) {
         {900, 10.0, 0.35, 0.8, test::Layout::Lattice, true, NeighborCriterion::Symmetric});
 }
 
-// The list of a periodic 3D scenario in each form, and its particles (a Cells list decodes
-// against their positions); `wrap` as billowPairs'.
+// The list of a periodic 3D scenario in each form, and its particles; `wrap` as billowPairs'.
 struct AllForms {
     ParticleSet<3> p;
     NeighborList<3, ExecSpace> bits, indices, cells;
@@ -244,13 +243,12 @@ AllForms allForms(const Scenario& s, unsigned seed, unsigned wrap = 0) {
 }
 
 // Checks every row of a periodic 3D scenario's bit or Cells list against a reference that
-// enumerates the row's stencil on the host, candidate by candidate, without the bits: the
-// decoder must give exactly these neighbours in exactly this order, with the host batch (512)
-// and with the devices' (64). With `jitter`, every position (ghosts' too) moves by up to that
-// along each axis after the build, d = sqrt(3) jitter at most, and a Cells row must follow: in
-// list order, candidates within the build's radii R at the new positions only, and all those
-// within R - d (what a cell skipped as out of reach cannot hold). Returns the longest row.
-// (Symmetric criterion; `wrap` as billowPairs': a wrapped stencil's rows come in pieces.)
+// enumerates the row's stencil on the host, candidate by candidate, at the build's positions:
+// the decoder must give exactly these neighbours in exactly this order, with the host batch
+// (512) and with the devices' (64). With `jitter`, every position (ghosts' too) moves by up to
+// that along each axis after the build: the rows must not change (a Cells list tests its
+// candidates on its own copy of the build's positions). Returns the longest row. (Symmetric
+// criterion; `wrap` as billowPairs': a wrapped stencil's rows come in pieces.)
 std::size_t checkDecodedRows(const Scenario& s, unsigned seed, unsigned wrap = 0,
                              NeighborStorage storage = NeighborStorage::Bits, double jitter = 0.0) {
     auto p = test::makeParticles<3>(s.n, s.L, s.h_min, s.h_max, s.layout, seed);
@@ -258,35 +256,29 @@ std::size_t checkDecodedRows(const Scenario& s, unsigned seed, unsigned wrap = 0
     NeighborList<3, ExecSpace> list;
     ScalarView<> radius;
     billowPairs<3, ExecSpace>(p, box, s, storage, &list, &radius, wrap);
+    // A copy (create_mirror_view would alias p.x on a host back end), before the moves.
+    const auto x = Kokkos::create_mirror(Kokkos::HostSpace(), p.x);
+    Kokkos::deep_copy(x, p.x);
     if (jitter > 0.0) {
-        const auto moved = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.x);
+        const auto moved = Kokkos::create_mirror(Kokkos::HostSpace(), p.x);
+        Kokkos::deep_copy(moved, x);
         std::mt19937 random(seed);
         std::uniform_real_distribution<double> offset(-jitter, jitter);
         for (std::size_t j = 0; j < moved.extent(0); ++j)
             for (int d = 0; d < 3; ++d)
                 moved(j, d) += offset(random);
         Kokkos::deep_copy(p.x, moved);
+        Kokkos::deep_copy(radius, 0.0); // the list must keep its own radii too
     }
-    const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.x);
-    const auto R = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), radius);
     const auto cells = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.cell_offsets);
     const auto sorted = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.sorted);
     const auto row_cell = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.row_cell);
-    const ListedRows decoded = listedRows(list, p.x);
-    if (jitter == 0.0) {
-        EXPECT_EQ(decoded.neighbors.size(), list.pairs());
-    }
+    const ListedRows decoded = listedRows(list);
+    EXPECT_EQ(decoded.neighbors.size(), list.pairs());
+    const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.h);
     std::size_t longest = 0;
-    const double moved_most = std::sqrt(3.0) * jitter;
-    // Whether `part` is `whole` less some of its entries, in order.
-    const auto subsequence = [](const std::vector<Index>& part, const std::vector<Index>& whole) {
-        std::size_t k = 0;
-        for (const Index j : whole)
-            k += k < part.size() && part[k] == j ? 1 : 0;
-        return k == part.size();
-    };
     for (Index i = 0; i < s.n; ++i) {
-        std::vector<Index> expected, sure;
+        std::vector<Index> expected;
         StencilRows<3> stencil(list.grid, row_cell(i));
         do {
             const int first = stencil.firstCell(list.grid);
@@ -297,26 +289,19 @@ std::size_t checkDecodedRows(const Scenario& s, unsigned seed, unsigned wrap = 0
                     const double dx = list.grid.separation(x(i, d) - x(j, d), d);
                     r2 += dx * dx;
                 }
-                const double Rij = std::max(R(i), R(j)); // the Symmetric criterion
+                // The Symmetric criterion, on the build's radii (billowPairs': 2 h).
+                const double Rij = std::max(2.0 * h(i), 2.0 * h(j));
                 if (j != i && r2 < Rij * Rij)
                     expected.push_back(j);
-                const double R_sure = Rij - moved_most;
-                if (j != i && R_sure > 0.0 && r2 < R_sure * R_sure)
-                    sure.push_back(j);
             }
         } while (stencil.next());
         longest = std::max(longest, expected.size());
         const std::vector<Index> row(decoded.neighbors.begin() + decoded.offsets[i],
                                      decoded.neighbors.begin() + decoded.offsets[i + 1]);
-        if (jitter == 0.0) {
-            EXPECT_EQ(row, expected) << "row " << i;
-        } else {
-            EXPECT_TRUE(subsequence(row, expected)) << "row " << i << " lists a pair beyond R";
-            EXPECT_TRUE(subsequence(sure, row)) << "row " << i << " misses a pair within R - d";
-        }
+        EXPECT_EQ(row, expected) << "row " << i;
         if constexpr (std::is_same_v<MemSpace, Kokkos::HostSpace>) {
             Impl::ListCursor<3, ExecSpace> bits(list, i);
-            Impl::CellCursor<3, ExecSpace, VectorView<3>> cells(list, p.x, i);
+            Impl::CellCursor<3, ExecSpace> cells(list, i);
             const auto fill = [&](Index* batch) {
                 return storage == NeighborStorage::Bits ? bits.fill<64>(batch)
                                                         : cells.fill<64>(batch);
@@ -348,7 +333,7 @@ TEST(NeighborList, BitsDecodeToTheStencilCandidatesInCellOrder) {
             wrap);
 }
 
-TEST(NeighborList, CellsDecodeToTheCandidatesWithinTheBuildRadiiWhereverTheyMove) {
+TEST(NeighborList, CellsRowsAreTheBuildsWhereverTheParticlesMove) {
     if (!std::is_same_v<MemSpace, Kokkos::HostSpace>)
         GTEST_SKIP() << "the reference repeats the host's arithmetic (a device may fuse it)";
     const Scenario s{
@@ -378,7 +363,7 @@ TEST(NeighborList, EveryFormHoldsTheSameRowsInTheSameOrder) {
         ASSERT_EQ(f.cells.pairs(), f.indices.pairs());
         const ListedRows a = listedRows(f.bits);
         const ListedRows b = listedRows(f.indices);
-        const ListedRows c = listedRows(f.cells, f.p.x);
+        const ListedRows c = listedRows(f.cells);
         EXPECT_EQ(a.offsets, b.offsets);
         EXPECT_EQ(a.neighbors, b.neighbors);
         EXPECT_EQ(c.offsets, b.offsets);
@@ -386,25 +371,21 @@ TEST(NeighborList, EveryFormHoldsTheSameRowsInTheSameOrder) {
     }
 }
 
-TEST(NeighborList, CellsRowsNeedPositions) {
-    const AllForms f =
-        allForms({300, 10.0, 0.4, 1.0, test::Layout::Random, true, NeighborCriterion::Gather}, 4);
-    EXPECT_THROW(listedRows(f.cells), std::invalid_argument);
-}
-
 TEST(NeighborList, BitsTakeAFractionOfTheIndicesAndCellsLess) {
     // 92 neighbours per particle (lattice vectors shorter than 3 spacings) and ~450 stencil
     // candidates: with the cell order and per-row words, ~80 bytes per particle against the
     // indices' 368 (4 per entry) plus 8 for the row's offset. A Cells list keeps the cell
-    // order, the rows' cells and the radii: 4 + 8 per particle and ghost (2.2 per local here)
-    // and 4 per row, ~30 bytes.
+    // order and the build's positions and radii in it, 4 + 24 + 8 per particle (nearest
+    // images: no ghosts), the rows' cells and places, 4 + 4, and the cell offsets.
     const Index n = 8000;
-    const AllForms f =
-        allForms({n, 10.0, 0.75, 0.75, test::Layout::Lattice, true, NeighborCriterion::Gather}, 3);
+    const AllForms f = allForms(
+        {n, 10.0, 0.75, 0.75, test::Layout::Lattice, true, NeighborCriterion::Gather}, 3, 7u);
     ASSERT_EQ(f.indices.pairs(), 92u * n);
     EXPECT_EQ(f.indices.bytes(), 4 * f.indices.pairs() + 8u * (n + 1));
     EXPECT_LT(3 * f.bits.bytes(), f.indices.bytes()) << f.bits.bytes() << " bytes";
-    EXPECT_LT(2 * f.cells.bytes(), f.bits.bytes()) << f.cells.bytes() << " bytes";
+    EXPECT_EQ(f.cells.bytes(),
+              (4 + 24 + 8 + 4 + 4) * std::size_t(n) + 4 * f.cells.cell_offsets.extent(0));
+    EXPECT_LT(f.cells.bytes(), f.bits.bytes()) << f.cells.bytes() << " bytes";
 }
 
 #if defined(KOKKOS_ENABLE_SERIAL) && defined(KOKKOS_ENABLE_OPENMP)

@@ -92,7 +92,7 @@ ProbeResult probeReference(const NeighborList<3>& list, const VectorView<3>& x_v
                            const ScalarView<>& value_view) {
     const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), x_view);
     const auto value = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), value_view);
-    const ListedRows rows = listedRows(list, x_view);
+    const ListedRows rows = listedRows(list);
     ProbeResult ref;
     for (Index i = 0; i < list.n_query; ++i) {
         double sum = 0.0, chain = value(i);
