@@ -72,6 +72,9 @@ struct NeighborList {
     double max_radius = 0.0;             //!< Cells: the largest radius
     NeighborCriterion criterion = NeighborCriterion::Gather; //!< Cells: the build's criterion
 
+    //! Places past the last that xs and rs hold (zeros): a Cells test runs in whole vectors.
+    static constexpr Index kPadding = 16;
+
     //! Number of stored pairs.
     std::size_t pairs() const { return n_pairs; }
     //! Bytes the list keeps allocated.
@@ -161,6 +164,7 @@ struct CellCursor {
     StencilReach<Dim> reach;   //!< which of its cells can hold a pair
     int c[Dim] = {};           //!< the row's cell
     Index i = 0;               //!< the row
+    Index self = 0;            //!< its place in the cell order
     double xi[Dim] = {};       //!< its position at the build
     double R_i = 0.0;          //!< its radius
     bool symmetric = false;    //!< NeighborCriterion::Symmetric
@@ -174,15 +178,15 @@ struct CellCursor {
         if (list.storage != NeighborStorage::Cells)
             return;
         int cell = list.row_cell(i);
-        const Index place = list.row_place(i);
+        self = list.row_place(i);
         for (int d = 0; d < Dim; ++d) {
             c[d] = cell % grid.n[d];
             cell /= grid.n[d];
-            xi[d] = xs[place + d * xs_stride];
+            xi[d] = xs[self + d * xs_stride];
         }
         stencil = StencilRows<Dim>(grid, c);
         wraps = grid.stencilWraps(c);
-        R_i = rs[place];
+        R_i = rs[self];
         symmetric = list.criterion == NeighborCriterion::Symmetric;
         const double R_pair = symmetric && list.max_radius > R_i ? list.max_radius : R_i;
         reach.aim(grid, c, xi, R_pair);
@@ -221,19 +225,27 @@ struct CellCursor {
     //! out. A chunk at a time: its tests first, in a loop without branches that the compiler
     //! vectorises (one candidate at a time took ~7 cycles each, as long as the density pass'
     //! pair work), then its neighbours in order, each written and counted without a branch.
+    //! The tests run in whole vectors, past the chunk's end into the next cells or the
+    //! padding, and count only the chunk's: a stencil row holds ~20 candidates, and the
+    //! remainder loops took a fifth of the cursor's time.
     template <bool Wraps>
     KOKKOS_INLINE_FUNCTION int scan(Index* batch, int out, const int capacity) {
 #if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)
         constexpr Index kChunk = 8; // a device thread's arrays live in slow local memory
+        constexpr Index kWhole = 1;
 #else
         constexpr Index kChunk = 64;
+        constexpr Index kWhole = 8; // the doubles of a 64-byte vector
 #endif
+        static_assert(kChunk % kWhole == 0 && kWhole <= NeighborList<Dim, Space>::kPadding,
+                      "whole vectors of a chunk stay within the padding");
         while (k < end && out < capacity) {
             Index m = end - k < kChunk ? end - k : kChunk;
             m = capacity - out < m ? capacity - out : m;
+            const Index tested = (m + kWhole - 1) / kWhole * kWhole;
             const Index* place = sorted + k;
             int inside[kChunk];
-            for (Index t = 0; t < m; ++t) {
+            for (Index t = 0; t < tested; ++t) {
                 double r2 = 0.0;
                 for (int d = 0; d < Dim; ++d) {
                     const double x_k = xs[k + t + d * xs_stride];
@@ -242,7 +254,7 @@ struct CellCursor {
                 }
                 const double R_j = rs[k + t];
                 const double R = symmetric & (R_j > R_i) ? R_j : R_i;
-                inside[t] = (r2 < R * R) & (place[t] != i);
+                inside[t] = (r2 < R * R) & (k + t != self) & (t < m);
             }
             for (Index t = 0; t < m; ++t) {
                 batch[out] = place[t];
@@ -479,10 +491,9 @@ buildNeighborList(const Kokkos::View<double* [Dim], typename Space::memory_space
         });
     // The candidates' positions and radii in cell order: the fill pass streams through them,
     // and a Cells list keeps them for its traversals.
-    Kokkos::View<double* [Dim], Kokkos::LayoutLeft, Mem> xs(
-        Kokkos::view_alloc("billow::NeighborList::xs", Kokkos::WithoutInitializing), n_total);
-    Kokkos::View<double*, Mem> rs(
-        Kokkos::view_alloc("billow::NeighborList::rs", Kokkos::WithoutInitializing), n_total);
+    const Index padded = n_total + NeighborList<Dim, Space>::kPadding;
+    Kokkos::View<double* [Dim], Kokkos::LayoutLeft, Mem> xs("billow::NeighborList::xs", padded);
+    Kokkos::View<double*, Mem> rs("billow::NeighborList::rs", padded);
     Kokkos::parallel_for(
         "billow::NeighborList::gather", Kokkos::RangePolicy<Space>(0, n_total),
         KOKKOS_LAMBDA(const Index k) {

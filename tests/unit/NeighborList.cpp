@@ -376,15 +376,17 @@ TEST(NeighborList, BitsTakeAFractionOfTheIndicesAndCellsLess) {
     // candidates: with the cell order and per-row words, ~80 bytes per particle against the
     // indices' 368 (4 per entry) plus 8 for the row's offset. A Cells list keeps the cell
     // order and the build's positions and radii in it, 4 + 24 + 8 per particle (nearest
-    // images: no ghosts), the rows' cells and places, 4 + 4, and the cell offsets.
+    // images: no ghosts; and a few places of padding), the rows' cells and places, 4 + 4, and
+    // the cell offsets.
     const Index n = 8000;
     const AllForms f = allForms(
         {n, 10.0, 0.75, 0.75, test::Layout::Lattice, true, NeighborCriterion::Gather}, 3, 7u);
     ASSERT_EQ(f.indices.pairs(), 92u * n);
     EXPECT_EQ(f.indices.bytes(), 4 * f.indices.pairs() + 8u * (n + 1));
     EXPECT_LT(3 * f.bits.bytes(), f.indices.bytes()) << f.bits.bytes() << " bytes";
-    EXPECT_EQ(f.cells.bytes(),
-              (4 + 24 + 8 + 4 + 4) * std::size_t(n) + 4 * f.cells.cell_offsets.extent(0));
+    EXPECT_EQ(f.cells.bytes(), (4 + 24 + 8 + 4 + 4) * std::size_t(n) +
+                                   (24 + 8) * std::size_t(NeighborList<3>::kPadding) +
+                                   4 * f.cells.cell_offsets.extent(0));
     EXPECT_LT(f.cells.bytes(), f.bits.bytes()) << f.cells.bytes() << " bytes";
 }
 
