@@ -300,7 +300,7 @@ KOKKOS_FORCEINLINE_FUNCTION void forEachListedRun(const NeighborList<Dim, Space>
 #if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)
     constexpr int kBatch = 64; // a word at a time: a device thread's local memory is slow
 #else
-    constexpr int kBatch = 512; // a row of up to ~450 neighbours in one batch
+    constexpr int kBatch = 512;     // a row of up to ~450 neighbours in one batch
 #endif
     const NeighborStorage storage = list.storage;
     Impl::ListCursor<Dim, Space> bits(list, i);
