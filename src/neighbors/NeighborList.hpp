@@ -13,7 +13,8 @@
 //! NeighborStorage::Cells keeps no rows: it keeps the build's positions and radii in cell order
 //! instead, and each traversal tests the stencil's candidates again, as SWIFT's cell pairs do.
 //! The test is the build's, on the build's values, so the rows are the bit form's for the
-//! list's whole life; the candidates stream through memory in cell order.
+//! list's whole life (on a host back end: a device compiler may fuse the two tests'
+//! multiply-adds differently); the candidates stream through memory in cell order.
 #pragma once
 
 #include "Macros.hpp"

@@ -3,7 +3,9 @@
 #   1. 40 steps straight against 20 steps, then --restart to 40: the same bits in every particle
 #      field, and diagnostics.csv within 1e-12 (its totals sum the particles in memory order,
 #      which the restart rebuilds differently), with SPH (block steps, wake-up limiter,
-#      Cullen-Dehnen, conduction) and with MFM (whose flux-evaluation counter is state too);
+#      Cullen-Dehnen, conduction) and with MFM (whose flux-evaluation counter is state too),
+#      each also with the other forms of the neighbour list (SPH bits, MFM cells: rebuilt
+#      from the checkpoint's list positions, as the default's);
 #   2. the 20-step checkpoint continued on 2 and 3 ranks: particle fields bitwise equal too,
 #      diagnostics within 1e-12 (totals summed per rank);
 #   3. SIGTERM mid-run: exit 0 with a checkpoint; continued to step k + 10, it equals a run of
@@ -28,9 +30,13 @@ same_particles() { # A B: the last snapshots' particle fields, bitwise
     h5diff -q "$a" "$b" /PartType0 /PartType0 || fail "$a and $b: particle fields differ"
 }
 
-for scheme in sph mfm; do
+for scheme in sph mfm sph_bits mfm_cells; do
     extra=()
-    [ "$scheme" = mfm ] && extra=("${mfm[@]}")
+    case "$scheme" in
+    mfm) extra=("${mfm[@]}") ;;
+    sph_bits) extra=(--set hydro.neighbour_list=bits) ;;
+    mfm_cells) extra=("${mfm[@]}" --set hydro.neighbour_list=cells) ;;
+    esac
     "$billow" run "$deck" "${small[@]}" "${extra[@]}" --set time.max_steps=40 \
         --set output.directory="$scheme/straight" > "$scheme.straight.log" 2>&1 ||
         fail "$scheme straight run: $(tail -3 "$scheme.straight.log")"
