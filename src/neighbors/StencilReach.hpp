@@ -12,8 +12,9 @@ namespace billow {
 //! (positions of the sort). The boxes are the binning's: along a dimension that does not wrap,
 //! the edge cells reach to infinity, as CellGrid::coord clamps. Where a dimension wraps with a
 //! stencil as wide as the grid, the distance to a cell has no one image, and every cell is
-//! kept. From a position outside c it keeps these cells and perhaps more: a row's middle cell
-//! is never skipped.
+//! kept. From a position within one cell of c it keeps these cells and perhaps more: a row's
+//! middle cell is never skipped (farther out, the distances along a row no longer fall
+//! towards c, and cells in reach could be skipped).
 template <int Dim>
 struct StencilReach {
     //! The widest stencil whose distances it keeps: 4 cells either way (the driver's is 2).
