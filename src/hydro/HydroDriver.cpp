@@ -221,8 +221,13 @@ void HydroDriver<Dim>::rebuildNeighbors(bool reorder) {
         _neighbors = buildNeighborList<Dim>(_particles.x, radius, n, total, grid, _criterion,
                                             _particles.id, _storage);
     }
-    _x_built = VectorView<Dim>("billow::HydroDriver::xBuilt", n);
-    Kokkos::deep_copy(_x_built, Kokkos::subview(_particles.x, std::make_pair(0, n), Kokkos::ALL));
+    _x_built = VectorView<Dim>();
+    if (_neighbors.storage != NeighborStorage::Cells) {
+        _x_built = VectorView<Dim>("billow::HydroDriver::xBuilt", n);
+        Kokkos::deep_copy(_x_built,
+                          Kokkos::subview(_particles.x, std::make_pair(0, n), Kokkos::ALL));
+    }
+    _list_current = true;
     _h_built = ScalarView<>("billow::HydroDriver::hBuilt", n);
     Kokkos::deep_copy(_h_built, Kokkos::subview(_particles.h, std::make_pair(0, n)));
     _displacement = 0.0;
@@ -265,6 +270,7 @@ void HydroDriver<Dim>::distribute() {
     migrate(_particles, _domains.owners(_particles.x, n), _comm);
     _halo = HaloPlan<Dim>{}; // the old plan's indices refer to the old locals
     _x_built = VectorView<Dim>();
+    _list_current = false;
 }
 
 template <int Dim>
@@ -273,14 +279,18 @@ bool HydroDriver<Dim>::refreshNeighbors() {
     const Index n = _particles.nLocal();
     const auto x = _particles.x;
     const auto x0 = _x_built;
+    const auto list = _neighbors;
+    const bool cells = list.storage == NeighborStorage::Cells;
     double d2_max = 0.0;
-    if (x0.extent(0) == static_cast<std::size_t>(n))
+    if (_list_current)
         Kokkos::parallel_reduce(
             "billow::HydroDriver::displacement", Kokkos::RangePolicy<ExecSpace>(0, n),
             KOKKOS_LAMBDA(const Index i, double& m) {
                 double d2 = 0.0;
-                for (int d = 0; d < Dim; ++d)
-                    d2 += (x(i, d) - x0(i, d)) * (x(i, d) - x0(i, d));
+                for (int d = 0; d < Dim; ++d) {
+                    const double built = cells ? list.xs(list.row_place(i), d) : x0(i, d);
+                    d2 += (x(i, d) - built) * (x(i, d) - built);
+                }
                 m = d2 > m ? d2 : m;
             },
             Kokkos::Max<double>(d2_max));
@@ -308,6 +318,21 @@ bool HydroDriver<Dim>::refreshNeighbors() {
     _displacement = 0.5 * margin;
     billow::updateGhosts(_particles, _box, _halo, FieldBit::Position | FieldBit::SmoothingLength);
     return false;
+}
+
+template <int Dim>
+VectorView<Dim> HydroDriver<Dim>::listPositions() const {
+    if (_neighbors.storage != NeighborStorage::Cells)
+        return _x_built;
+    VectorView<Dim> built("billow::HydroDriver::listPositions", _particles.nLocal());
+    const auto list = _neighbors;
+    Kokkos::parallel_for(
+        "billow::HydroDriver::listPositions", Kokkos::RangePolicy<ExecSpace>(0, built.extent(0)),
+        KOKKOS_LAMBDA(const Index i) {
+            for (int d = 0; d < Dim; ++d)
+                built(i, d) = list.xs(list.row_place(i), d);
+        });
+    return built;
 }
 
 template <int Dim>
@@ -504,9 +529,9 @@ io::ParticleData HydroDriver<Dim>::toHost(double time, bool checkpoint) const {
     if (p.internal_energy.empty())
         p.internal_energy.assign(n, 0.0);
     if (checkpoint) {
-        if (_x_built.extent(0) != static_cast<std::size_t>(n))
+        if (!_list_current)
             throw std::logic_error("billow: checkpoint without a current neighbour list");
-        p.extra.push_back(Impl::hostColumns("ListPositions", _x_built, n));
+        p.extra.push_back(Impl::hostColumns("ListPositions", listPositions(), n));
         p.extra.push_back(Impl::hostColumns("ListSmoothingLength", _h_built, n));
     }
     return p;

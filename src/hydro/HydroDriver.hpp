@@ -120,6 +120,8 @@ public:
     //! h of the locals when the current list was built: their search radii are searchFactor()
     //! times these.
     const ScalarView<>& listSmoothingLengths() const { return _h_built; }
+    //! Positions of the locals when the current list was built.
+    VectorView<Dim> listPositions() const;
 
     //! Halo width and neighbour-search radius of the current h: 2 max(h) (1 + skin).
     double searchWidth() const;
@@ -159,8 +161,9 @@ private:
     std::size_t _ghost_rows_received = 0;
     std::size_t _ghost_rows_full = 0;
     NeighborList<Dim> _neighbors;
-    VectorView<Dim> _x_built;
-    ScalarView<> _h_built; // h when the list was built: its radii are 2 h (1 + skin)
+    bool _list_current = false; // the list is of the current locals (none migrated since)
+    VectorView<Dim> _x_built;   // the build's positions, but for a Cells list (it keeps them)
+    ScalarView<> _h_built;      // h when the list was built: its radii are 2 h (1 + skin)
     double _displacement = 0.0;
 };
 
