@@ -19,12 +19,16 @@ struct PhysicalViscosity {
     double bulk_ratio = 0.0;   //!< zeta / eta
     double diffusion_courant = 0.125; //!< C of dt <= C h^2 / nu (Morris et al. 1997 eq. 28)
 
-    //! Shear viscosity eta of gas with specific internal energy u.
+    //! Shear viscosity eta of gas with specific internal energy u. Every member is loaded and
+    //! combined without a condition: GCC 12 sinks a load used under one into it, a masked load
+    //! in the SPH force pass' lane loop, which it then does not vectorise (the pass ran 3 x
+    //! slower; docs/performance.md). Products with 1 and 0 choose exactly.
     BILLOW_FUNCTION double shear(double u) const {
-        if (!braginskii)
-            return eta_constant;
-        const double T = temperature > 0.0 ? temperature : T_per_u * (u > 0.0 ? u : 0.0);
-        return eta_per_T52 * T * T * math::sqrt(T);
+        const double fixed = temperature > 0.0 ? 1.0 : 0.0;
+        const double T = fixed * temperature + (1.0 - fixed) * (T_per_u * (u > 0.0 ? u : 0.0));
+        const double eta_braginskii = eta_per_T52 * T * T * math::sqrt(T);
+        const double model = braginskii ? 1.0 : 0.0;
+        return model * eta_braginskii + (1.0 - model) * eta_constant;
     }
 
     //! The longest stable explicit step for diffusion with coefficients eta, zeta at density

@@ -41,6 +41,42 @@ struct SphVelocityGradientPass {
         a.inv_H_i = Kernel::inverseSupport(h(i));
     }
 
+    //! Pair terms of `L` neighbours at a time (the lane form of NeighborLoop.hpp): pairTerms
+    //! fills lane l without a branch, so that the lanes vectorise, and addTerms adds lane l to
+    //! the sums in list order: the same bits as interact, one pair at a time (which a GPU thread
+    //! takes, skipping the list's padding).
+    template <int L>
+    struct Lanes {
+        double G[Dim][Dim][L]; //!< m_j (v_j - v_i)_a (grad W)_b (+0 where j does not count)
+    };
+
+    //! Lane l: interact's terms, to the bit, where j is inside i's support at r > 0; +0
+    //! elsewhere (u is clamped to 1 and the terms are chosen, so that a non-finite field of a
+    //! padding j cannot reach the sums).
+    template <int L>
+    KOKKOS_INLINE_FUNCTION void pairTerms(const Accumulator& a, const int j,
+                                          const PairGeometry<Dim>& pair, Lanes<L>& t,
+                                          const int l) const {
+        const double u_ij = pair.r * a.inv_H_i;
+        const bool counts = (pair.r > 0.0) & (u_ij < 1.0);
+        const double dWdr = Kernel::dWdrInside(counts ? u_ij : 1.0, a.inv_H_i);
+        const double F = m(j) * dWdr / (counts ? pair.r : 1.0);
+        for (int d = 0; d < Dim; ++d) {
+            const double dv = v(j, d) - a.vi[d];
+            for (int e = 0; e < Dim; ++e)
+                t.G[d][e][l] = counts ? F * dv * pair.dx[e] : 0.0;
+        }
+    }
+
+    //! Adds lane l to the sums; a lane that does not count adds +0, which leaves them as they
+    //! were.
+    template <int L>
+    KOKKOS_INLINE_FUNCTION static void addTerms(const Lanes<L>& t, const int l, Accumulator& a) {
+        for (int d = 0; d < Dim; ++d)
+            for (int e = 0; e < Dim; ++e)
+                a.G[d][e] += t.G[d][e][l];
+    }
+
     //! Adds particle j; dW/dr vanishes beyond i's support, so list padding is harmless.
     KOKKOS_INLINE_FUNCTION void interact(int i, int j, const PairGeometry<Dim>& pair,
                                          Accumulator& a) const {

@@ -10,6 +10,7 @@
 #include "sph/Density.hpp"
 #include "sph/Force.hpp"
 #include "support/RandomParticles.hpp"
+#include "viscosity/SphVelocityGradient.hpp"
 
 #include <gtest/gtest.h>
 
@@ -327,7 +328,7 @@ TEST(PairLanes, LimiterLanesOutsideTheSupportOrAtZeroDistanceLeaveTheExtremes) {
     pass.grad_v = HostSingleTensors("grad_v", 3);
     for (int d = 0; d < 3; ++d)
         pass.grad_rho(0, d) = 0.1 * (d + 1);
-    decltype(pass)::Accumulator a;
+    typename decltype(pass)::Accumulator a;
     pass.begin(0, a);
     const auto unchanged = [&](const decltype(a)& b) {
         bool all = true;
@@ -379,6 +380,38 @@ TEST(PairLanes, MfmVolumeAndGradientLanesBeyondTheSupportAddNothing) {
         EXPECT_TRUE(unchanged) << "gradient, r = " << r;
     }
     EXPECT_NE(afterLane(gradient, g, 2, 0.9).s_rho[0], g.s_rho[0]);
+}
+
+template <class K>
+void expectVelocityGradientLanesAreInteract() {
+    SCOPED_TRACE(K::Definition::name);
+    kernels::SphVelocityGradientPass<K, Kokkos::HostSpace> pass;
+    pass.m = filled("m", 1.0, 1.3, 0.7);
+    pass.v = velocities();
+    pass.h = filled("h", 0.5, 0.5, 0.5); // 2 h_i = 1
+    typename decltype(pass)::Accumulator a;
+    pass.begin(0, a);
+    // A first pair, so that the sums the lanes must leave alone are not all zero.
+    pass.interact(0, 1, geometry(0.4), a);
+    // Beyond i's support, at it, at r = 0 and inside: a lane adds what interact adds, to the
+    // bit (nothing in the first three cases).
+    for (const double r : {1.25, 1.0, 0.0, 0.9, 0.3}) {
+        const auto lane = afterLane(pass, a, 2, r);
+        auto one = a;
+        pass.interact(0, 2, geometry(r), one);
+        bool equal = true;
+        for (int d = 0; d < 3; ++d)
+            for (int e = 0; e < 3; ++e)
+                equal = equal && same(lane.G[d][e], one.G[d][e]);
+        EXPECT_TRUE(equal) << "r = " << r;
+    }
+    EXPECT_NE(afterLane(pass, a, 2, 0.9).G[0][0], a.G[0][0]);
+}
+
+TEST(PairLanes, VelocityGradientLanesAddWhatOnePairAtATimeAdds) {
+    expectVelocityGradientLanesAreInteract<Kernel>();
+    expectVelocityGradientLanesAreInteract<Quintic>();
+    expectVelocityGradientLanesAreInteract<Cubic>();
 }
 
 //! The MFM flux pass on three host particles with distinct states, gradients and matrices.
