@@ -1,19 +1,42 @@
 //! \brief The benchmark scene shared by the scheme benchmarks: the thesis' KHI lattice geometry,
 //! a jittered periodic lattice with the Beck et al. box's 8 particle layers in z and x, y cut to
 //! reach ~10^5 particles (112 x 112 x 8; at 295 neighbours the support then still fits the
-//! 8-layer height), with the KHI's shear of +-0.1 of the sound speed in two layers. One scene
-//! per neighbour number is cached between benchmarks; counters report pairs and particle
-//! updates per second and resident bytes per particle.
+//! 8-layer height) or ~10^6 (354 x 354 x 8), with the KHI's shear of +-0.1 of the sound speed in
+//! two layers. One scene per neighbour number and size is cached between benchmarks; counters
+//! report pairs and particle updates per second and resident bytes per particle.
 #pragma once
 
 #include "integrate/KickDriftKick.hpp"
 
 #include <benchmark/benchmark.h>
 
+#include <initializer_list>
 #include <memory>
 #include <random>
 
 namespace billow::bench {
+
+constexpr int kSide1e5 = 112; //!< the lattice's x and y for ~10^5 particles (with 8 in z)
+constexpr int kSide1e6 = 354; //!< for ~10^6
+
+//! The deck keys scheme `Scheme` needs beyond the defaults and the neighbour number (e.g. its
+//! physical viscosity); a benchmark file specialises it.
+template <class Scheme>
+struct SceneDeck {
+    //! Sets the keys in `config`.
+    static void apply(io::RunConfig& /*config*/) {}
+};
+
+//! The deck keys of a benchmark's viscous variant: a constant shear and bulk viscosity (the code
+//! path of Braginskii's, without the T^(5/2)). A SceneDeck specialisation derives from it.
+struct ConstantViscosityDeck {
+    //! Sets the keys in `config`.
+    static void apply(io::RunConfig& config) {
+        config.physical_viscosity.mode = "constant";
+        config.physical_viscosity.shear_viscosity = 0.01;
+        config.physical_viscosity.bulk_ratio = 1.0;
+    }
+};
 
 //! The lattice, its driver and an integrator for scheme `Scheme`, with global steps.
 template <class Scheme>
@@ -25,9 +48,9 @@ struct LatticeScene {
     std::unique_ptr<KickDriftKick<Scheme>> integrator; //!< time loop
     IndexView<> all;                                   //!< every local
 
-    //! Builds the lattice and takes the first force evaluation.
-    explicit LatticeScene(double n_ngb) {
-        const int nx = 112, ny = 112, nz = 8;
+    //! Builds the side x side x 8 lattice and takes the first force evaluation.
+    LatticeScene(double n_ngb, int side) {
+        const int nx = side, ny = side, nz = 8;
         io::ParticleData ics;
         ics.dimension = 3;
         ics.box = {double(nx), double(ny), double(nz)};
@@ -45,6 +68,7 @@ struct LatticeScene {
         config.scene.gamma = 5.0 / 3.0;
         config.hydro.neighbours = n_ngb;
         config.time.step_mode = "global";
+        SceneDeck<Scheme>::apply(config);
         scheme = std::make_unique<Scheme>(config);
         Box<3> box;
         for (int d = 0; d < 3; ++d)
@@ -72,18 +96,45 @@ template <class Scheme>
 struct SceneCache {
     static inline std::unique_ptr<LatticeScene<Scheme>> scene; //!< current scene
     static inline double n_ngb = 0.0;                          //!< its neighbour number
+    static inline int side = 0;                                //!< its lattice's x and y
 };
 
-//! The scene for `n_ngb` neighbours, rebuilt only when the neighbour number changes.
+//! The scene for `n_ngb` neighbours on the side x side x 8 lattice, rebuilt only when either
+//! changes.
 template <class Scheme>
-LatticeScene<Scheme>& latticeScene(double n_ngb) {
+LatticeScene<Scheme>& latticeScene(double n_ngb, int side) {
     using Cache = SceneCache<Scheme>;
-    if (!Cache::scene || Cache::n_ngb != n_ngb) {
+    if (!Cache::scene || Cache::n_ngb != n_ngb || Cache::side != side) {
         Cache::scene.reset();
-        Cache::scene = std::make_unique<LatticeScene<Scheme>>(n_ngb);
+        Cache::scene = std::make_unique<LatticeScene<Scheme>>(n_ngb, side);
         Cache::n_ngb = n_ngb;
+        Cache::side = side;
     }
     return *Cache::scene;
+}
+
+//! The scene of a benchmark whose arguments are (neighbours, lattice side).
+template <class Scheme>
+LatticeScene<Scheme>& latticeScene(const benchmark::State& state) {
+    return latticeScene<Scheme>(static_cast<double>(state.range(0)),
+                                static_cast<int>(state.range(1)));
+}
+
+//! Arguments (neighbours, side) of a pass benchmark: ~10^5 particles.
+inline void passArguments(benchmark::internal::Benchmark* b, std::initializer_list<int> ngbs) {
+    for (int ngb : ngbs)
+        b->Args({ngb, kSide1e5});
+    b->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+}
+
+//! Arguments of a full-step benchmark on the side x side x 8 lattice. The same steps at every
+//! thread count (8 at ~10^5 particles, 2 at ~10^6): a step that rebuilds the list costs more, so
+//! iterations counted by time would compare different work.
+inline void stepArguments(benchmark::internal::Benchmark* b, std::initializer_list<int> ngbs,
+                          int side) {
+    for (int ngb : ngbs)
+        b->Args({ngb, side});
+    b->Iterations(side == kSide1e5 ? 8 : 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
 //! Rates and sizes of one benchmark; `pairs` = 0 leaves out the pair rate.

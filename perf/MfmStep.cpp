@@ -1,9 +1,10 @@
 //! \brief MFM cost on the thesis' KHI lattice geometry (perf/LatticeBench.hpp), as for SPH
 //! (perf/SphStep.cpp): cubic spline at 32 neighbours and Wendland C6 at 295 (the thesis' MFM
-//! runs), HLLC and the Springel limiter. Benchmarks: the volume pass (h iteration converged),
-//! the gradient, limiter and flux passes (the flux pass timed with every pair owned, i.e. all
-//! faces evaluated once from each side, as the owned fluxes plus the reactions of a step do),
-//! and a full global step; pairs per second, particle
+//! runs), HLLC and the Springel limiter. Benchmarks at ~10^5 particles: the volume pass (h
+//! iteration converged), the gradient, limiter and flux passes (the flux pass timed with every
+//! pair owned, i.e. all faces evaluated once from each side, as the owned fluxes plus the
+//! reactions of a step do), the flux pass with the physical viscosity too (cubic spline 32); a
+//! full global step at ~10^5 and ~10^6; pairs per second, particle
 //! updates per second and bytes per particle. Timings only: nothing here asserts a speed.
 #include "LatticeBench.hpp"
 #include "hydro/mfm/MfmScheme.hpp"
@@ -16,10 +17,21 @@ using Cubic =
     MfmScheme<kernels::SmoothingKernel<kernels::CubicSplineDef, 3>, kernels::riemann::HllcSolver>;
 using Wendland =
     MfmScheme<kernels::SmoothingKernel<kernels::WendlandC6Def, 3>, kernels::riemann::HllcSolver>;
+//! With the physical viscosity: its terms in each face's flux.
+using CubicViscous = MfmScheme<kernels::SmoothingKernel<kernels::CubicSplineDef, 3>,
+                               kernels::riemann::HllcSolver, true>;
+
+} // namespace
+
+//! A constant shear and bulk viscosity.
+template <>
+struct billow::bench::SceneDeck<CubicViscous> : billow::bench::ConstantViscosityDeck {};
+
+namespace {
 
 template <class Scheme>
 void volumePass(benchmark::State& state) {
-    auto& s = bench::latticeScene<Scheme>(static_cast<double>(state.range(0)));
+    auto& s = bench::latticeScene<Scheme>(state);
     for (auto _ : state)
         s.scheme->density(*s.driver, s.all, TimeLine{}, 0);
     bench::reportCounters(state, s, s.pairs());
@@ -27,7 +39,7 @@ void volumePass(benchmark::State& state) {
 
 template <class Scheme>
 void gradientPass(benchmark::State& state) {
-    auto& s = bench::latticeScene<Scheme>(static_cast<double>(state.range(0)));
+    auto& s = bench::latticeScene<Scheme>(state);
     for (auto _ : state)
         s.scheme->gradients(*s.driver, s.all);
     bench::reportCounters(state, s, s.pairs());
@@ -35,7 +47,7 @@ void gradientPass(benchmark::State& state) {
 
 template <class Scheme>
 void limiterPass(benchmark::State& state) {
-    auto& s = bench::latticeScene<Scheme>(static_cast<double>(state.range(0)));
+    auto& s = bench::latticeScene<Scheme>(state);
     for (auto _ : state)
         s.scheme->limitGradients(*s.driver, s.all);
     bench::reportCounters(state, s, s.pairs());
@@ -43,7 +55,7 @@ void limiterPass(benchmark::State& state) {
 
 template <class Scheme>
 void fluxPass(benchmark::State& state) {
-    auto& s = bench::latticeScene<Scheme>(static_cast<double>(state.range(0)));
+    auto& s = bench::latticeScene<Scheme>(state);
     for (auto _ : state)
         s.scheme->fluxes(*s.driver, s.all, TimeLine{});
     bench::reportCounters(state, s, s.pairs());
@@ -51,33 +63,48 @@ void fluxPass(benchmark::State& state) {
 
 template <class Scheme>
 void fullStep(benchmark::State& state) {
-    auto& s = bench::latticeScene<Scheme>(static_cast<double>(state.range(0)));
+    auto& s = bench::latticeScene<Scheme>(state);
     for (auto _ : state)
         s.integrator->step();
     bench::reportCounters(state, s, 0.0);
 }
 
-void cubic(benchmark::internal::Benchmark* b) {
-    b->Arg(32)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+void cubicPasses(benchmark::internal::Benchmark* b) {
+    bench::passArguments(b, {32});
+}
+void cubicSteps(benchmark::internal::Benchmark* b) {
+    bench::stepArguments(b, {32}, bench::kSide1e5);
+}
+void cubicSteps1e6(benchmark::internal::Benchmark* b) {
+    bench::stepArguments(b, {32}, bench::kSide1e6);
+}
+void wendlandPasses(benchmark::internal::Benchmark* b) {
+    bench::passArguments(b, {295});
+}
+void wendlandSteps(benchmark::internal::Benchmark* b) {
+    bench::stepArguments(b, {295}, bench::kSide1e5);
+}
+void wendlandSteps1e6(benchmark::internal::Benchmark* b) {
+    bench::stepArguments(b, {295}, bench::kSide1e6);
 }
 
-void wendland(benchmark::internal::Benchmark* b) {
-    b->Arg(295)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
-}
-
-BENCHMARK_TEMPLATE(volumePass, Cubic)->Apply(cubic);
-BENCHMARK_TEMPLATE(gradientPass, Cubic)->Apply(cubic);
-BENCHMARK_TEMPLATE(limiterPass, Cubic)->Apply(cubic);
-BENCHMARK_TEMPLATE(fluxPass, Cubic)->Apply(cubic);
-BENCHMARK_TEMPLATE(fullStep, Cubic)->Apply(cubic);
-BENCHMARK_TEMPLATE(volumePass, Wendland)->Apply(wendland);
-BENCHMARK_TEMPLATE(gradientPass, Wendland)->Apply(wendland);
-BENCHMARK_TEMPLATE(limiterPass, Wendland)->Apply(wendland);
-BENCHMARK_TEMPLATE(fluxPass, Wendland)->Apply(wendland);
-BENCHMARK_TEMPLATE(fullStep, Wendland)->Apply(wendland);
+BENCHMARK_TEMPLATE(volumePass, Cubic)->Apply(cubicPasses);
+BENCHMARK_TEMPLATE(gradientPass, Cubic)->Apply(cubicPasses);
+BENCHMARK_TEMPLATE(limiterPass, Cubic)->Apply(cubicPasses);
+BENCHMARK_TEMPLATE(fluxPass, Cubic)->Apply(cubicPasses);
+BENCHMARK_TEMPLATE(fullStep, Cubic)->Apply(cubicSteps);
+BENCHMARK_TEMPLATE(fullStep, Cubic)->Apply(cubicSteps1e6);
+BENCHMARK_TEMPLATE(volumePass, Wendland)->Apply(wendlandPasses);
+BENCHMARK_TEMPLATE(gradientPass, Wendland)->Apply(wendlandPasses);
+BENCHMARK_TEMPLATE(limiterPass, Wendland)->Apply(wendlandPasses);
+BENCHMARK_TEMPLATE(fluxPass, Wendland)->Apply(wendlandPasses);
+BENCHMARK_TEMPLATE(fullStep, Wendland)->Apply(wendlandSteps);
+BENCHMARK_TEMPLATE(fullStep, Wendland)->Apply(wendlandSteps1e6);
+// The physical viscosity's cost: against fluxPass<Cubic>.
+BENCHMARK_TEMPLATE(fluxPass, CubicViscous)->Apply(cubicPasses);
 
 } // namespace
 
 int main(int argc, char** argv) {
-    return billow::bench::runBenchmarks<Cubic, Wendland>(argc, argv);
+    return billow::bench::runBenchmarks<Cubic, Wendland, CubicViscous>(argc, argv);
 }
