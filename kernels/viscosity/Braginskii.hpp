@@ -21,8 +21,10 @@ struct PhysicalViscosity {
 
     //! Shear viscosity eta of gas with specific internal energy u. Every member is loaded and
     //! combined without a condition: GCC 12 sinks a load used under one into it, a masked load
-    //! in the SPH force pass' lane loop, which it then does not vectorise (the pass ran 3 x
-    //! slower; docs/performance.md). Products with 1 and 0 choose exactly.
+    //! in the SPH force and MFM flux lane loops, which it then does not vectorise (the viscous
+    //! SPH force ran 2.3 x slower; docs/performance.md). Products with 1 and 0 choose exactly
+    //! where T_per_u max(u, 0) is finite; an infinite u gives NaN (0 inf), where a branch gave
+    //! the other model's value.
     BILLOW_FUNCTION double shear(double u) const {
         const double fixed = temperature > 0.0 ? 1.0 : 0.0;
         const double T = fixed * temperature + (1.0 - fixed) * (T_per_u * (u > 0.0 ? u : 0.0));

@@ -391,19 +391,22 @@ void expectVelocityGradientLanesAreInteract() {
     pass.h = filled("h", 0.5, 0.5, 0.5); // 2 h_i = 1
     typename decltype(pass)::Accumulator a;
     pass.begin(0, a);
-    // A first pair, so that the sums the lanes must leave alone are not all zero.
-    pass.interact(0, 1, geometry(0.4), a);
-    // Beyond i's support, at it, at r = 0 and inside: a lane adds what interact adds, to the
-    // bit (nothing in the first three cases).
-    for (const double r : {1.25, 1.0, 0.0, 0.9, 0.3}) {
-        const auto lane = afterLane(pass, a, 2, r);
-        auto one = a;
-        pass.interact(0, 2, geometry(r), one);
-        bool equal = true;
-        for (int d = 0; d < 3; ++d)
-            for (int e = 0; e < 3; ++e)
-                equal = equal && same(lane.G[d][e], one.G[d][e]);
-        EXPECT_TRUE(equal) << "r = " << r;
+    // One lane from i's own (zero) sums, where a last-bit difference of a term shows, and the
+    // same lane after a first pair: beyond i's support, at it, at r = 0 and inside, it adds
+    // what interact adds, to the bit (nothing in the first three cases).
+    auto after_first = a;
+    pass.interact(0, 1, geometry(0.4), after_first);
+    for (const auto& start : {a, after_first}) {
+        for (const double r : {1.25, 1.0, 0.0, 0.9, 0.3}) {
+            const auto lane = afterLane(pass, start, 2, r);
+            auto one = start;
+            pass.interact(0, 2, geometry(r), one);
+            bool equal = true;
+            for (int d = 0; d < 3; ++d)
+                for (int e = 0; e < 3; ++e)
+                    equal = equal && same(lane.G[d][e], one.G[d][e]);
+            EXPECT_TRUE(equal) << "r = " << r;
+        }
     }
     EXPECT_NE(afterLane(pass, a, 2, 0.9).G[0][0], a.G[0][0]);
 }
@@ -412,6 +415,69 @@ TEST(PairLanes, VelocityGradientLanesAddWhatOnePairAtATimeAdds) {
     expectVelocityGradientLanesAreInteract<Kernel>();
     expectVelocityGradientLanesAreInteract<Quintic>();
     expectVelocityGradientLanesAreInteract<Cubic>();
+}
+
+//! G of every particle of `list` from SphVelocityGradientPass, `Lanes` neighbours at a time
+//! (1: interact, one pair at a time).
+template <int Lanes>
+std::vector<double> velocityGradients(const NeighborList<3>& list, const ParticleSet<3>& p,
+                                      const ScalarView<>& m) {
+    kernels::SphVelocityGradientPass<Kernel, MemSpace> pass;
+    pass.m = m;
+    pass.v = p.v;
+    pass.h = p.h;
+    pass.rho = SingleView<>("rho", p.nLocal());
+    Kokkos::deep_copy(pass.rho, 1.0f);
+    pass.grad_v = TensorView<3>("grad_v", p.nLocal());
+    Impl::neighborTraversal<Lanes, 3>("test::velocityGradient", list, p.x, pass, Impl::AllRows{},
+                                      list.n_query);
+    const auto G = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pass.grad_v);
+    return {G.data(), G.data() + G.size()};
+}
+
+// Outside the TEST body: nvcc allows no device lambda in a class' private member function.
+void fillVelocitiesAndMasses(const ParticleSet<3>& p, const ScalarView<>& m,
+                             const ScalarView<>& radius) {
+    const auto x = p.x;
+    const auto v = p.v;
+    const auto h = p.h;
+    Kokkos::parallel_for(
+        "test::fill", Kokkos::RangePolicy<ExecSpace>(0, p.nLocal()), KOKKOS_LAMBDA(const Index i) {
+            m(i) = 1.0 + 0.1 * x(i, 2);
+            v(i, 0) = 0.3 * x(i, 1) - 0.1 * x(i, 2) * x(i, 2);
+            v(i, 1) = -0.2 * x(i, 0) + 0.05 * x(i, 0) * x(i, 1);
+            v(i, 2) = 0.1 * x(i, 0) * x(i, 2);
+            radius(i) = 1.1 * Kernel::support * h(i); // with a skin: the list holds padding
+        });
+}
+
+TEST(PairLanes, VelocityGradientTraversalInLanesIsThePairAtATimeOne) {
+    if (!std::is_same_v<MemSpace, Kokkos::HostSpace>)
+        GTEST_SKIP() << "lanes are a host form (a device thread takes one pair at a time)";
+    const Index n = 1500;
+    const double L = 4.0;
+    auto p = test::makeParticles<3>(n, L, 0.3, 0.5, test::Layout::Random, 23);
+    ScalarView<> m("m", n), radius("radius", n);
+    fillVelocitiesAndMasses(p, m, radius);
+    kernels::Vec<3> lo, hi;
+    for (int d = 0; d < 3; ++d) {
+        lo[d] = 0.0;
+        hi[d] = L;
+    }
+    const auto grid = CellGrid<3>::make(lo, hi, 1.1, 1 << 20);
+    const auto list = buildNeighborList<3, ExecSpace>(
+        p.x, radius, n, n, grid, NeighborCriterion::Gather, {}, NeighborStorage::Indices);
+    const auto one = velocityGradients<1>(list, p, m);
+    const auto lanes = velocityGradients<BILLOW_PAIR_LANES>(list, p, m);
+    const auto lanes5 = velocityGradients<5>(list, p, m);
+    ASSERT_EQ(one.size(), lanes.size());
+    std::size_t nonzero = 0;
+    for (std::size_t k = 0; k < one.size(); ++k) {
+        ASSERT_TRUE(same(lanes[k], one[k])) << "entry " << k;
+        ASSERT_TRUE(same(lanes5[k], one[k])) << "entry " << k;
+        nonzero += one[k] != 0.0 ? 1 : 0;
+    }
+    EXPECT_GT(nonzero, one.size() / 2);
 }
 
 //! The MFM flux pass on three host particles with distinct states, gradients and matrices.
