@@ -27,8 +27,9 @@ struct SceneDeck {
     static void apply(io::RunConfig& /*config*/) {}
 };
 
-//! The deck keys of a benchmark's viscous variant: a constant shear and bulk viscosity (the code
-//! path of Braginskii's, without the T^(5/2)). A SceneDeck specialisation derives from it.
+//! The deck keys of a benchmark's viscous variant: a constant shear and bulk viscosity (the
+//! passes are Braginskii's, whose coefficient is computed either way). A SceneDeck
+//! specialisation derives from it.
 struct ConstantViscosityDeck {
     //! Sets the keys in `config`.
     static void apply(io::RunConfig& config) {
