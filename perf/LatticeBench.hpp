@@ -10,7 +10,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <initializer_list>
 #include <memory>
 #include <random>
 
@@ -121,21 +120,20 @@ LatticeScene<Scheme>& latticeScene(const benchmark::State& state) {
                                 static_cast<int>(state.range(1)));
 }
 
-//! Arguments (neighbours, side) of a pass benchmark: ~10^5 particles.
-inline void passArguments(benchmark::internal::Benchmark* b, std::initializer_list<int> ngbs) {
-    for (int ngb : ngbs)
-        b->Args({ngb, kSide1e5});
+//! Arguments (neighbours, side) of a pass benchmark at neighbour numbers `Ngb`: ~10^5 particles.
+template <int... Ngb>
+void passes(benchmark::internal::Benchmark* b) {
+    (b->Args({Ngb, kSide1e5}), ...);
     b->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 }
 
-//! Arguments of a full-step benchmark on the side x side x 8 lattice. The same steps at every
+//! Arguments of a full-step benchmark on the Side x Side x 8 lattice. The same steps at every
 //! thread count (8 at ~10^5 particles, 2 at ~10^6): a step that rebuilds the list costs more, so
 //! iterations counted by time would compare different work.
-inline void stepArguments(benchmark::internal::Benchmark* b, std::initializer_list<int> ngbs,
-                          int side) {
-    for (int ngb : ngbs)
-        b->Args({ngb, side});
-    b->Iterations(side == kSide1e5 ? 8 : 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+template <int Side, int... Ngb>
+void steps(benchmark::internal::Benchmark* b) {
+    (b->Args({Ngb, Side}), ...);
+    b->Iterations(Side == kSide1e5 ? 8 : 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
 //! Rates and sizes of one benchmark; `pairs` = 0 leaves out the pair rate.

@@ -69,39 +69,20 @@ void fullStep(benchmark::State& state) {
     bench::reportCounters(state, s, 0.0);
 }
 
-void cubicPasses(benchmark::internal::Benchmark* b) {
-    bench::passArguments(b, {32});
-}
-void cubicSteps(benchmark::internal::Benchmark* b) {
-    bench::stepArguments(b, {32}, bench::kSide1e5);
-}
-void cubicSteps1e6(benchmark::internal::Benchmark* b) {
-    bench::stepArguments(b, {32}, bench::kSide1e6);
-}
-void wendlandPasses(benchmark::internal::Benchmark* b) {
-    bench::passArguments(b, {295});
-}
-void wendlandSteps(benchmark::internal::Benchmark* b) {
-    bench::stepArguments(b, {295}, bench::kSide1e5);
-}
-void wendlandSteps1e6(benchmark::internal::Benchmark* b) {
-    bench::stepArguments(b, {295}, bench::kSide1e6);
-}
-
-BENCHMARK_TEMPLATE(volumePass, Cubic)->Apply(cubicPasses);
-BENCHMARK_TEMPLATE(gradientPass, Cubic)->Apply(cubicPasses);
-BENCHMARK_TEMPLATE(limiterPass, Cubic)->Apply(cubicPasses);
-BENCHMARK_TEMPLATE(fluxPass, Cubic)->Apply(cubicPasses);
-BENCHMARK_TEMPLATE(fullStep, Cubic)->Apply(cubicSteps);
-BENCHMARK_TEMPLATE(fullStep, Cubic)->Apply(cubicSteps1e6);
-BENCHMARK_TEMPLATE(volumePass, Wendland)->Apply(wendlandPasses);
-BENCHMARK_TEMPLATE(gradientPass, Wendland)->Apply(wendlandPasses);
-BENCHMARK_TEMPLATE(limiterPass, Wendland)->Apply(wendlandPasses);
-BENCHMARK_TEMPLATE(fluxPass, Wendland)->Apply(wendlandPasses);
-BENCHMARK_TEMPLATE(fullStep, Wendland)->Apply(wendlandSteps);
-BENCHMARK_TEMPLATE(fullStep, Wendland)->Apply(wendlandSteps1e6);
+BENCHMARK_TEMPLATE(volumePass, Cubic)->Apply(bench::passes<32>);
+BENCHMARK_TEMPLATE(gradientPass, Cubic)->Apply(bench::passes<32>);
+BENCHMARK_TEMPLATE(limiterPass, Cubic)->Apply(bench::passes<32>);
+BENCHMARK_TEMPLATE(fluxPass, Cubic)->Apply(bench::passes<32>);
+BENCHMARK_TEMPLATE(fullStep, Cubic)->Apply(bench::steps<bench::kSide1e5, 32>);
+BENCHMARK_TEMPLATE(fullStep, Cubic)->Apply(bench::steps<bench::kSide1e6, 32>);
+BENCHMARK_TEMPLATE(volumePass, Wendland)->Apply(bench::passes<295>);
+BENCHMARK_TEMPLATE(gradientPass, Wendland)->Apply(bench::passes<295>);
+BENCHMARK_TEMPLATE(limiterPass, Wendland)->Apply(bench::passes<295>);
+BENCHMARK_TEMPLATE(fluxPass, Wendland)->Apply(bench::passes<295>);
+BENCHMARK_TEMPLATE(fullStep, Wendland)->Apply(bench::steps<bench::kSide1e5, 295>);
+BENCHMARK_TEMPLATE(fullStep, Wendland)->Apply(bench::steps<bench::kSide1e6, 295>);
 // The physical viscosity's cost: against fluxPass<Cubic>.
-BENCHMARK_TEMPLATE(fluxPass, CubicViscous)->Apply(cubicPasses);
+BENCHMARK_TEMPLATE(fluxPass, CubicViscous)->Apply(bench::passes<32>);
 
 } // namespace
 

@@ -49,35 +49,16 @@ void fullStep(benchmark::State& state) {
     bench::reportCounters(state, s, 0.0);
 }
 
-void wendlandPasses(benchmark::internal::Benchmark* b) {
-    bench::passArguments(b, {64, 150, 295});
-}
-void wendlandSteps(benchmark::internal::Benchmark* b) {
-    bench::stepArguments(b, {64, 150, 295}, bench::kSide1e5);
-}
-void wendlandSteps1e6(benchmark::internal::Benchmark* b) {
-    bench::stepArguments(b, {64, 150, 295}, bench::kSide1e6);
-}
-void cubicPasses(benchmark::internal::Benchmark* b) {
-    bench::passArguments(b, {32, 64});
-}
-void cubicSteps(benchmark::internal::Benchmark* b) {
-    bench::stepArguments(b, {32, 64}, bench::kSide1e5);
-}
-void cubicSteps1e6(benchmark::internal::Benchmark* b) {
-    bench::stepArguments(b, {32, 64}, bench::kSide1e6);
-}
-
-BENCHMARK_TEMPLATE(densityPass, Wendland)->Apply(wendlandPasses);
-BENCHMARK_TEMPLATE(forcePass, Wendland)->Apply(wendlandPasses);
-BENCHMARK_TEMPLATE(fullStep, Wendland)->Apply(wendlandSteps);
-BENCHMARK_TEMPLATE(fullStep, Wendland)->Apply(wendlandSteps1e6);
-BENCHMARK_TEMPLATE(densityPass, Cubic)->Apply(cubicPasses);
-BENCHMARK_TEMPLATE(forcePass, Cubic)->Apply(cubicPasses);
-BENCHMARK_TEMPLATE(fullStep, Cubic)->Apply(cubicSteps);
-BENCHMARK_TEMPLATE(fullStep, Cubic)->Apply(cubicSteps1e6);
+BENCHMARK_TEMPLATE(densityPass, Wendland)->Apply(bench::passes<64, 150, 295>);
+BENCHMARK_TEMPLATE(forcePass, Wendland)->Apply(bench::passes<64, 150, 295>);
+BENCHMARK_TEMPLATE(fullStep, Wendland)->Apply(bench::steps<bench::kSide1e5, 64, 150, 295>);
+BENCHMARK_TEMPLATE(fullStep, Wendland)->Apply(bench::steps<bench::kSide1e6, 64, 150, 295>);
+BENCHMARK_TEMPLATE(densityPass, Cubic)->Apply(bench::passes<32, 64>);
+BENCHMARK_TEMPLATE(forcePass, Cubic)->Apply(bench::passes<32, 64>);
+BENCHMARK_TEMPLATE(fullStep, Cubic)->Apply(bench::steps<bench::kSide1e5, 32, 64>);
+BENCHMARK_TEMPLATE(fullStep, Cubic)->Apply(bench::steps<bench::kSide1e6, 32, 64>);
 // The physical viscosity's cost: against forcePass<Wendland> at the same neighbour number.
-BENCHMARK_TEMPLATE(forcePass, WendlandViscous)->Apply(wendlandPasses);
+BENCHMARK_TEMPLATE(forcePass, WendlandViscous)->Apply(bench::passes<64, 150, 295>);
 
 } // namespace
 
