@@ -134,6 +134,16 @@ void fillRadiusAndValue(const ParticleSet<3>& p, const ScalarView<>& radius,
         });
 }
 
+//! The cell grid of the cube [0, L]^3, cells at least `width` wide.
+CellGrid<3> cubeGrid(const double L, const double width) {
+    kernels::Vec<3> lo, hi;
+    for (int d = 0; d < 3; ++d) {
+        lo[d] = 0.0;
+        hi[d] = L;
+    }
+    return CellGrid<3>::make(lo, hi, width, 1 << 20);
+}
+
 TEST(PairLanes, LanesSumInListOrderWhateverTheirNumberAndTheListForm) {
     if (!std::is_same_v<MemSpace, Kokkos::HostSpace>)
         GTEST_SKIP() << "the reference repeats the host's arithmetic (a device may fuse it)";
@@ -144,12 +154,7 @@ TEST(PairLanes, LanesSumInListOrderWhateverTheirNumberAndTheListForm) {
     auto p = test::makeParticles<3>(n, L, 0.3, 1.1, test::Layout::Random, 17);
     ScalarView<> radius("radius", n), value("value", n);
     fillRadiusAndValue(p, radius, value);
-    kernels::Vec<3> lo, hi;
-    for (int d = 0; d < 3; ++d) {
-        lo[d] = 0.0;
-        hi[d] = L;
-    }
-    const auto grid = CellGrid<3>::make(lo, hi, 2.2, 1 << 20);
+    const auto grid = cubeGrid(L, 2.2);
     std::size_t longest = 0;
     for (const auto storage :
          {NeighborStorage::Indices, NeighborStorage::Bits, NeighborStorage::Cells}) {
@@ -459,12 +464,7 @@ TEST(PairLanes, VelocityGradientTraversalInLanesIsThePairAtATimeOne) {
     auto p = test::makeParticles<3>(n, L, 0.3, 0.5, test::Layout::Random, 23);
     ScalarView<> m("m", n), radius("radius", n);
     fillVelocitiesAndMasses(p, m, radius);
-    kernels::Vec<3> lo, hi;
-    for (int d = 0; d < 3; ++d) {
-        lo[d] = 0.0;
-        hi[d] = L;
-    }
-    const auto grid = CellGrid<3>::make(lo, hi, 1.1, 1 << 20);
+    const auto grid = cubeGrid(L, 1.1);
     const auto list = buildNeighborList<3, ExecSpace>(
         p.x, radius, n, n, grid, NeighborCriterion::Gather, {}, NeighborStorage::Indices);
     const auto one = velocityGradients<1>(list, p, m);
