@@ -40,12 +40,12 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT Kokkos_ENABLE_CUDA)
   endif()
   # sqrt's errno on a negative argument (which billow never reads) makes GCC guard every
   # square root with a compare and a library call: the pair loops' 1-2 per pair. Results are
-  # the same bits (docs/performance.md: SPH step -6%, MFM -3%, medians of 3 alternating runs).
+  # the same bits.
   target_compile_options(billow_warnings INTERFACE $<$<CONFIG:Release>:-fno-math-errno>)
   # billow never enables floating-point traps. Assuming it might, GCC will not convert a float
-  # field (FieldKind::Single) to double where the source has not already decided to use it:
-  # the force pass' terms, sunk under the lane's "counts", left its lanes unvectorised at 2.2 x
-  # the time (docs/performance.md, "Derived fields in float"). Results are the same bits.
+  # field (FieldKind::Single) to double where the source has not already decided to use it,
+  # and sinks the force pass' terms under the lane's "counts", which leaves its lanes
+  # unvectorised. Results are the same bits.
   target_compile_options(billow_warnings INTERFACE $<$<CONFIG:Release>:-fno-trapping-math>)
   # No multiply-add fused that the source does not write: the same bits whatever the vector
   # width (SSE2, AVX2, AVX-512), with or without BILLOW_NATIVE, and in the pair loops' lane form
@@ -74,19 +74,44 @@ add_library(billow::kernels ALIAS billow_kernels)
 target_include_directories(billow_kernels INTERFACE ${PROJECT_SOURCE_DIR}/kernels)
 target_link_libraries(billow_kernels INTERFACE Kokkos::kokkos Eigen3::Eigen)
 
-# The embedded default deck.
-file(READ ${PROJECT_SOURCE_DIR}/inputs/default/lattice.yaml BILLOW_DEFAULT_DECK)
-configure_file(src/app/DefaultDeck.hpp.in ${PROJECT_BINARY_DIR}/generated/app/DefaultDeck.hpp @ONLY)
+# One target per room of src/ (docs/architecture.md draws them), each linking only rooms below
+# it. A room's headers are reachable through its target alone: its include root holds one
+# link, rooms/<room>/<room> -> src/<room>, so "hydro/X.hpp" resolves only in rooms that link
+# hydro, and an include across the layering fails the build.
+function(billow_room name)
+  cmake_parse_arguments(ROOM "" "" "SOURCES;LINKS" ${ARGN})
+  set(root ${PROJECT_BINARY_DIR}/rooms/${name})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${name} ${root}/${name} SYMBOLIC)
+  add_library(billow_${name} STATIC ${ROOM_SOURCES})
+  add_library(billow::${name} ALIAS billow_${name})
+  target_include_directories(billow_${name} PUBLIC ${root})
+  target_link_libraries(billow_${name} PUBLIC ${ROOM_LINKS} PRIVATE billow_warnings)
+endfunction()
 
-# One translation unit per (scheme, kernel, dimension): each compiles in parallel, and a change
-# to one scheme recompiles only its own files. BILLOW_KERNELS and BILLOW_DIMENSIONS restrict
-# what a build instantiates (nvcc takes ~40 s per unit on 2 cores); the generated registry tells
-# the factory what exists.
-set(BILLOW_KERNELS CubicSplineDef QuinticSplineDef WendlandC2Def WendlandC4Def WendlandC6Def
-    CACHE STRING "Kernel definitions to instantiate")
+# The smoothing kernels: the one list of kernels/smoothing/KernelList.hpp (AllKernelDefs) is
+# the default of BILLOW_KERNELS, which may restrict what a build instantiates.
+file(READ ${PROJECT_SOURCE_DIR}/kernels/smoothing/KernelList.hpp kernel_list_text)
+string(REGEX MATCH "AllKernelDefs[ \n]*=[ \n]*KernelDefList<([^>]*)>" _ "${kernel_list_text}")
+string(REGEX REPLACE "[ \n]" "" kernel_list "${CMAKE_MATCH_1}")
+string(REPLACE "," ";" kernel_list "${kernel_list}")
+if(NOT kernel_list)
+  message(FATAL_ERROR "no AllKernelDefs list found in kernels/smoothing/KernelList.hpp")
+endif()
+set(BILLOW_KERNELS ${kernel_list} CACHE STRING "Kernel definitions to instantiate")
+foreach(kernel IN LISTS BILLOW_KERNELS)
+  if(NOT kernel IN_LIST kernel_list)
+    message(FATAL_ERROR "BILLOW_KERNELS names ${kernel}, which is not in AllKernelDefs "
+                        "(kernels/smoothing/KernelList.hpp): ${kernel_list}")
+  endif()
+endforeach()
 set(BILLOW_DIMENSIONS 1 2 3 CACHE STRING "Dimensions to instantiate")
-# Each scheme variant: its header and its type, with @KERNEL@ standing for the kernel type, and
-# optionally the only kernels and dimensions it is built for.
+
+# One translation unit per (scheme variant, kernel, dimension): each instantiates that scheme
+# alone (the time loop, outputs and analysis are compiled once), so they compile in parallel
+# and a change to one scheme recompiles only its own units. The generated registry tells the
+# factory what exists. Each variant: its header and its type, with @KERNEL@ standing for the
+# kernel type, and optionally the only kernels and dimensions it is built for.
 set(BILLOW_SCHEMES sph sph_conduction mfm mfm_exact sph_viscosity sph_conduction_viscosity
     mfm_viscosity)
 set(BILLOW_SCHEME_sph_HEADER hydro/sph/SphScheme.hpp)
@@ -135,30 +160,29 @@ foreach(scheme IN LISTS BILLOW_SCHEMES)
              "${BILLOW_SCHEME_${scheme}_TYPE}")
       set(out ${PROJECT_BINARY_DIR}/generated/instantiations/${scheme}_${kernel}_${dim}d.cpp)
       file(CONFIGURE OUTPUT ${out} CONTENT
-"//! \\brief Generated by CMakeLists.txt: Simulation<${type}>.
-#include \"app/Simulation.hpp\"
+"//! \\brief Generated by CMakeLists.txt: the scheme ${type}.
 #include \"${header}\"
+#include \"hydro/SchemeAdapter.hpp\"
 #include \"smoothing/KernelList.hpp\"
 
 namespace billow {
-template std::unique_ptr<SimulationBase> makeSimulationOf<${type}>(
-    const io::RunConfig&, const io::Deck&, const io::ParticleData&);
+template AnyScheme makeScheme<${type}>(const SchemeParams&);
 } // namespace billow
 ")
       list(APPEND BILLOW_INSTANTIATIONS ${out})
       string(APPEND registry_entries
-             "        {${type}::name, kernels::${kernel}::name, ${dim}, &makeSimulationOf<${type}>},\n")
+             "        {${type}::variant, kernels::${kernel}::name, ${dim}, &makeScheme<${type}>},\n")
     endforeach()
   endforeach()
 endforeach()
 set(registry ${PROJECT_BINARY_DIR}/generated/instantiations/Registry.cpp)
 file(CONFIGURE OUTPUT ${registry} CONTENT
-"//! \\brief Generated by CMakeLists.txt: the Simulation instantiations of this build.
-#include \"app/Registry.hpp\"
+"//! \\brief Generated by CMakeLists.txt: the schemes this build instantiated.
+#include \"hydro/SchemeRegistry.hpp\"
 ${registry_includes}#include \"smoothing/KernelList.hpp\"
 
 namespace billow {
-const std::vector<RegistryEntry>& compiledSimulations() {
+const std::vector<RegistryEntry>& compiledSchemes() {
     static const std::vector<RegistryEntry> entries{
 ${registry_entries}    };
     return entries;
@@ -167,48 +191,38 @@ ${registry_entries}    };
 ")
 list(APPEND BILLOW_INSTANTIATIONS ${registry})
 
-# billow::core: memory, neighbours, halo, I/O, scenes, the driver (when, where, which pairs).
-add_library(billow_core STATIC
-  src/core/ParticleSet.cpp
-  src/comm/AgreeOnError.cpp
-  src/comm/Communicator.cpp
-  src/comm/Decomposition.cpp
-  src/comm/GatherParticles.cpp
-  src/comm/Halo.cpp
-  src/comm/Migrate.cpp
-  src/hydro/HydroDriver.cpp
-  src/io/AtomicFile.cpp
-  src/io/Deck.cpp
-  src/io/Hdf5.cpp
-  src/io/InitialConditions.cpp
-  src/io/Params.cpp
-  src/io/Progress.cpp
-  src/io/Restart.cpp
-  src/io/Snapshot.cpp
-  src/scenes/Generators.cpp
-  src/scenes/Lattice.cpp
-  src/scenes/ShockTube.cpp
-  src/scenes/Sedov.cpp
-  src/scenes/Gresho.cpp
-  src/scenes/KelvinHelmholtz.cpp
-  src/scenes/ShearFlows.cpp
-  src/analysis/ShockTube.cpp
-  src/analysis/SedovSolution.cpp
-  src/analysis/ErfFit.cpp
-  src/analysis/KhiDiagnostics.cpp
-  src/analysis/KhiAnalysis.cpp
-  src/app/BuildInfo.cpp
-  src/app/Factory.cpp
-  src/app/StopSignal.cpp
-  src/app/Analyse.cpp
-  ${BILLOW_INSTANTIATIONS})
-add_library(billow::core ALIAS billow_core)
-target_include_directories(billow_core PUBLIC ${PROJECT_SOURCE_DIR}/src
-                                              ${PROJECT_BINARY_DIR}/generated)
-target_include_directories(billow_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
-target_link_libraries(billow_core PUBLIC billow::kernels yaml-cpp ${HDF5_C_LIBRARIES} MPI::MPI_C
-                                  PRIVATE billow_warnings)
-target_compile_definitions(billow_core PRIVATE BILLOW_VERSION="${PROJECT_VERSION}")
+billow_room(core SOURCES src/core/ParticleSet.cpp LINKS billow::kernels)
+billow_room(neighbors SOURCES src/neighbors/VerletList.cpp LINKS billow::core)
+billow_room(comm
+  SOURCES src/comm/AgreeOnError.cpp src/comm/Communicator.cpp src/comm/Decomposition.cpp
+          src/comm/Domains.cpp src/comm/GatherParticles.cpp src/comm/GhostExchange.cpp
+          src/comm/Halo.cpp src/comm/Migrate.cpp
+  LINKS billow::core MPI::MPI_C)
+billow_room(io
+  SOURCES src/io/AtomicFile.cpp src/io/Deck.cpp src/io/Hdf5.cpp src/io/HostTransfer.cpp
+          src/io/InitialConditions.cpp src/io/Progress.cpp src/io/Restart.cpp src/io/Snapshot.cpp
+  LINKS billow::comm yaml-cpp ${HDF5_C_LIBRARIES})
+target_include_directories(billow_io SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
+billow_room(hydro
+  SOURCES src/hydro/BadParticle.cpp src/hydro/HydroDriver.cpp src/hydro/SchemeRegistry.cpp
+          src/hydro/SharedSteps.cpp src/hydro/SmoothingLengthSolver.cpp
+          src/hydro/mfm/MfmSteps.cpp src/hydro/sph/SphSteps.cpp ${BILLOW_INSTANTIATIONS}
+  LINKS billow::neighbors billow::comm)
+billow_room(integrate SOURCES src/integrate/KickDriftKick.cpp LINKS billow::hydro)
+billow_room(analysis
+  SOURCES src/analysis/ErfFit.cpp src/analysis/KhiAnalysis.cpp src/analysis/KhiDiagnostics.cpp
+          src/analysis/SedovSolution.cpp src/analysis/ShockTube.cpp src/analysis/Totals.cpp
+  LINKS billow::io)
+billow_room(scenes
+  SOURCES src/scenes/Generators.cpp src/scenes/Gresho.cpp src/scenes/KelvinHelmholtz.cpp
+          src/scenes/Lattice.cpp src/scenes/Sedov.cpp src/scenes/ShearFlows.cpp
+          src/scenes/ShockTube.cpp
+  LINKS billow::io)
+billow_room(app
+  SOURCES src/app/Analyse.cpp src/app/BuildInfo.cpp src/app/Factory.cpp src/app/ReadOptions.cpp
+          src/app/Simulation.cpp src/app/Stepper.cpp src/app/StopSignal.cpp
+  LINKS billow::integrate billow::analysis billow::scenes)
+target_compile_definitions(billow_app PRIVATE BILLOW_VERSION="${PROJECT_VERSION}")
 if(BILLOW_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 reports a use of an uninitialised vector inside Eigen's AVX-512 matrix-vector
   # product (avx512fintrin.h), a known false positive of its inlined intrinsics.
@@ -216,8 +230,13 @@ if(BILLOW_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
                                                                  -Wno-maybe-uninitialized)
 endif()
 
+# The embedded default deck.
+file(READ ${PROJECT_SOURCE_DIR}/inputs/default/lattice.yaml BILLOW_DEFAULT_DECK)
+configure_file(src/app/DefaultDeck.hpp.in ${PROJECT_BINARY_DIR}/generated/app/DefaultDeck.hpp @ONLY)
+
 add_executable(billow src/app/main.cpp)
-target_link_libraries(billow PRIVATE billow::core billow_warnings)
+target_include_directories(billow PRIVATE ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(billow PRIVATE billow::app billow_warnings)
 
 if(BILLOW_ENABLE_TESTS)
   enable_testing()

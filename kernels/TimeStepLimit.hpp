@@ -9,6 +9,13 @@
 
 namespace billow::kernels {
 
+//! The step criteria of the deck's `time` section that the schemes' passes apply per particle.
+struct StepCriteria {
+    double courant = 0.15;             //!< C of the Courant limit (thesis eq. 2.20)
+    double acceleration_eta = 0.025;   //!< eta of dt = sqrt(2 eta H / |a|)
+    double neighbour_step_ratio = 4.0; //!< largest allowed dt_j / dt_i between neighbours
+};
+
 //! The smallest of the three limits; a2 = |a|^2, min_step the shortest neighbour step in ticks
 //! (0: none known), tick the seconds per tick.
 BILLOW_FUNCTION double stepLimit(double dt_courant, double a2, double eta, double H, int min_step,

@@ -1,11 +1,11 @@
 # Benchmarks (never run as tests with timing assertions).
 find_package(benchmark REQUIRED)
 add_executable(billow_bench_neighbors NeighborBuild.cpp)
-target_link_libraries(billow_bench_neighbors PRIVATE billow::core benchmark::benchmark billow_warnings)
+target_link_libraries(billow_bench_neighbors PRIVATE billow::app benchmark::benchmark billow_warnings)
 add_executable(billow_bench_sph SphStep.cpp)
-target_link_libraries(billow_bench_sph PRIVATE billow::core benchmark::benchmark billow_warnings)
+target_link_libraries(billow_bench_sph PRIVATE billow::app benchmark::benchmark billow_warnings)
 add_executable(billow_bench_mfm MfmStep.cpp)
-target_link_libraries(billow_bench_mfm PRIVATE billow::core benchmark::benchmark billow_warnings)
+target_link_libraries(billow_bench_mfm PRIVATE billow::app benchmark::benchmark billow_warnings)
 # The accuracy-cost sweep (perf/pareto) runs the validation harness of tests/support.
 if(TARGET billow_validation_support)
   add_executable(billow_pareto Pareto.cpp)

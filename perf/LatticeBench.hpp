@@ -6,7 +6,10 @@
 //! report pairs and particle updates per second and resident bytes per particle.
 #pragma once
 
+#include "app/RunOptions.hpp"
+#include "hydro/SchemeAdapter.hpp"
 #include "integrate/KickDriftKick.hpp"
+#include "io/HostTransfer.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -23,7 +26,7 @@ constexpr int kSide1e6 = 354; //!< for ~10^6
 template <class Scheme>
 struct SceneDeck {
     //! Sets the keys in `config`.
-    static void apply(io::RunConfig& /*config*/) {}
+    static void apply(RunOptions& /*config*/) {}
 };
 
 //! The deck keys of a benchmark's viscous variant: a constant shear and bulk viscosity (the
@@ -31,8 +34,8 @@ struct SceneDeck {
 //! specialisation derives from it.
 struct ConstantViscosityDeck {
     //! Sets the keys in `config`.
-    static void apply(io::RunConfig& config) {
-        config.physical_viscosity.mode = "constant";
+    static void apply(RunOptions& config) {
+        config.physical_viscosity.mode = kernels::PhysicalViscosityMode::Constant;
         config.physical_viscosity.shear_viscosity = 0.01;
         config.physical_viscosity.bulk_ratio = 1.0;
     }
@@ -42,16 +45,16 @@ struct ConstantViscosityDeck {
 template <class Scheme>
 struct LatticeScene {
     using Kernel = typename Scheme::KernelType;
-    io::RunConfig config;                              //!< options (defaults + n_ngb)
-    std::unique_ptr<Scheme> scheme;                    //!< the scheme
-    std::unique_ptr<HydroDriver<3>> driver;            //!< particles and lists
-    std::unique_ptr<KickDriftKick<Scheme>> integrator; //!< time loop
-    IndexView<> all;                                   //!< every local
+    RunOptions config;                            //!< options (defaults + n_ngb)
+    std::unique_ptr<SchemeAdapter<Scheme>> steps; //!< the scheme, as the integrator sees it
+    std::unique_ptr<HydroDriver<3>> driver;       //!< particles and lists
+    std::unique_ptr<KickDriftKick<3>> integrator; //!< time loop
+    IndexView<> all;                              //!< every local
 
     //! Builds the side x side x 8 lattice and takes the first force evaluation.
     LatticeScene(double n_ngb, int side) {
         const int nx = side, ny = side, nz = 8;
-        io::ParticleData ics;
+        ParticleData ics;
         ics.dimension = 3;
         ics.box = {double(nx), double(ny), double(nz)};
         std::mt19937 rng(1);
@@ -67,21 +70,24 @@ struct LatticeScene {
         }
         config.scene.gamma = 5.0 / 3.0;
         config.hydro.neighbours = n_ngb;
-        config.time.step_mode = "global";
+        config.time.step_mode = StepMode::Global;
         SceneDeck<Scheme>::apply(config);
-        scheme = std::make_unique<Scheme>(config);
+        steps = std::make_unique<SchemeAdapter<Scheme>>(
+            std::get<typename Scheme::Params>(schemeParamsOf(config)));
         Box<3> box;
         for (int d = 0; d < 3; ++d)
             box.length[d] = ics.box[d];
         const double h = Kernel::hForNeighbours(n_ngb, 1.0);
         driver = std::make_unique<HydroDriver<3>>(
-            box, particlesFromHost<3>(ics, scheme->fields(), scheme->ghostFields(), h), 0.1,
+            box, io::particlesFromHost<3>(ics, steps->fields(), steps->ghostFields(), h), 0.1,
             Scheme::criterion);
-        integrator = std::make_unique<KickDriftKick<Scheme>>(*scheme, *driver, config.time);
+        integrator = std::make_unique<KickDriftKick<3>>(*steps, *driver, config.time);
         integrator->beginSegment(0.0, 1e3);
         all = integrator->everyone();
     }
 
+    //! The scheme.
+    Scheme& scheme() { return steps->scheme(); }
     //! Local particles.
     Index n() const { return driver->particles().nLocal(); }
     //! Stored pairs of the neighbour list.

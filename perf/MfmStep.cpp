@@ -33,7 +33,7 @@ template <class Scheme>
 void volumePass(benchmark::State& state) {
     auto& s = bench::latticeScene<Scheme>(state);
     for (auto _ : state)
-        s.scheme->density(*s.driver, s.all, TimeLine{}, 0);
+        s.scheme().density(*s.driver, s.all, TimeLine{}, 0);
     bench::reportCounters(state, s, s.pairs());
 }
 
@@ -41,7 +41,7 @@ template <class Scheme>
 void gradientPass(benchmark::State& state) {
     auto& s = bench::latticeScene<Scheme>(state);
     for (auto _ : state)
-        s.scheme->gradients(*s.driver, s.all);
+        s.scheme().gradients(*s.driver, s.all);
     bench::reportCounters(state, s, s.pairs());
 }
 
@@ -49,7 +49,7 @@ template <class Scheme>
 void limiterPass(benchmark::State& state) {
     auto& s = bench::latticeScene<Scheme>(state);
     for (auto _ : state)
-        s.scheme->limitGradients(*s.driver, s.all);
+        s.scheme().limitGradients(*s.driver, s.all);
     bench::reportCounters(state, s, s.pairs());
 }
 
@@ -57,7 +57,7 @@ template <class Scheme>
 void fluxPass(benchmark::State& state) {
     auto& s = bench::latticeScene<Scheme>(state);
     for (auto _ : state)
-        s.scheme->fluxes(*s.driver, s.all, TimeLine{});
+        s.scheme().fluxes(*s.driver, s.all, TimeLine{});
     bench::reportCounters(state, s, s.pairs());
 }
 

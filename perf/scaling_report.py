@@ -19,7 +19,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 FIXED = [
     ("neighbour build", ("billow::HydroDriver::rebuildNeighbors",
                          "billow::HydroDriver::refreshNeighbors", "billow::Halo::plan")),
-    ("migration", ("billow::HydroDriver::distribute",)),
+    ("migration", ("billow::Domains::distribute",)),
     ("halo exchange", ("billow::Halo::exchange",)),
     ("I/O", ("billow::Simulation::snapshot",)),
 ]

@@ -8,7 +8,7 @@ add_library(billow_validation_support STATIC support/SceneRun.cpp support/ShockT
             support/SceneErrors.cpp)
 target_compile_definitions(billow_validation_support PRIVATE
                            BILLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(billow_validation_support PUBLIC billow::core billow_warnings)
+target_link_libraries(billow_validation_support PUBLIC billow::app billow_warnings)
 target_include_directories(billow_validation_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(billow_test_main STATIC support/KokkosMain.cpp)
@@ -30,13 +30,14 @@ add_executable(billow_unit_tests
   unit/SphTerms.cpp
   unit/MfmTerms.cpp
   unit/PhysicalViscosity.cpp
-  unit/KhiDiagnostics.cpp)
+  unit/KhiDiagnostics.cpp
+  unit/SchemeContract.cpp)
 target_link_libraries(billow_unit_tests PRIVATE billow_test_main)
 gtest_discover_tests(billow_unit_tests PROPERTIES LABELS unit ENVIRONMENT OMP_PROC_BIND=false
                      DISCOVERY_TIMEOUT 60)
 
 add_executable(billow_physics_tests physics/FreeStreaming.cpp physics/BadState.cpp
-               physics/MfmGradients.cpp physics/ViscousTerms.cpp)
+               physics/MfmGradients.cpp physics/ViscousTerms.cpp physics/PassReads.cpp)
 target_link_libraries(billow_physics_tests PRIVATE billow_test_main)
 gtest_discover_tests(billow_physics_tests PROPERTIES LABELS physics ENVIRONMENT OMP_PROC_BIND=false
                      DISCOVERY_TIMEOUT 60)
@@ -51,6 +52,15 @@ target_link_libraries(billow_validation_tests PRIVATE billow_test_main)
 gtest_discover_tests(billow_validation_tests PROPERTIES LABELS validation RUN_SERIAL TRUE
                      ENVIRONMENT OMP_PROC_BIND=false DISCOVERY_TIMEOUT 60)
 
+# The scheme contract's check names what a scheme lacks: a scheme without force() must fail to
+# compile with that message (tests/contract/MissingForce.cpp, built only by this test).
+add_library(billow_contract_probe OBJECT EXCLUDE_FROM_ALL contract/MissingForce.cpp)
+target_link_libraries(billow_contract_probe PRIVATE billow::hydro)
+add_test(NAME contract.missing_member
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target billow_contract_probe)
+set_tests_properties(contract.missing_member PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "a scheme provides force\\(driver, rows")
+
 add_test(NAME cli.errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TARGET_FILE:billow>)
 add_test(NAME cli.run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run.sh $<TARGET_FILE:billow>)
 set_tests_properties(cli.errors cli.run PROPERTIES LABELS cli)
@@ -63,7 +73,7 @@ set_tests_properties(ecosystem.yt PROPERTIES LABELS ecosystem)
 add_executable(billow_kernel_table support/KernelTable.cpp)
 target_link_libraries(billow_kernel_table PRIVATE billow::kernels billow_warnings)
 add_executable(billow_exact_profiles support/ExactProfiles.cpp)
-target_link_libraries(billow_exact_profiles PRIVATE billow::core billow_warnings)
+target_link_libraries(billow_exact_profiles PRIVATE billow::analysis billow_warnings)
 
 # MPI: the same tests on 1-4 ranks (oversubscribed on small machines), one OpenMP thread each.
 find_program(BILLOW_MPIEXEC NAMES mpirun mpiexec)

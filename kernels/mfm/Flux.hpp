@@ -76,7 +76,7 @@ BILLOW_FUNCTION void chooseParticle(const bool first, const FaceParticle<Dim>& x
 //! reaction pass do, bit for bit). Each pair is computed in the order of the particles' IDs
 //! (the lower ID is the left state), so i's and j's evaluations of the pair agree exactly.
 //! `Pairwise`: GIZMO's pairwise limiter of the face values (the GIZMO slope limiter's, on when
-//! params.gizmo_limiter), a template parameter since it changes the pair loop.
+//! params.gizmoLimiter()), a template parameter since it changes the pair loop.
 //!
 //! With HLLC the pair arithmetic has no branch (the lane form of src/neighbors/NeighborLoop.hpp;
 //! the exact solver iterates): the pair's sides are selected, every value is computed, and the
@@ -99,6 +99,22 @@ struct MfmFace {
     SingleVectors grad_rho, grad_P; //!< locals and ghosts
     SingleTensors B, grad_v;        //!< locals and ghosts
     Ids id;                         //!< particle IDs, locals and ghosts
+
+    //! Names each View's particle field (src/hydro/PassFields.hpp): every field of a face is
+    //! read at both of its particles.
+    template <class Fields>
+    void bind(Fields& f) {
+        f.neighbours(m, Fields::Mass);
+        f.neighbours(h, Fields::SmoothingLength);
+        f.neighbours(rho, Fields::Density);
+        f.neighbours(P, Fields::Pressure);
+        f.neighbours(v, Fields::Velocity);
+        f.neighbours(grad_rho, Fields::DensityGradient);
+        f.neighbours(grad_P, Fields::PressureGradient);
+        f.neighbours(B, Fields::GradientMatrix);
+        f.neighbours(grad_v, Fields::VelocityGradient);
+        f.neighbours(id, Fields::Id);
+    }
 
     //! The fields of particle k.
     KOKKOS_FORCEINLINE_FUNCTION Particle particle(int k) const {
@@ -155,8 +171,9 @@ struct MfmFace {
     //! The stress of particle k (eq. 4.21) from its limited velocity gradient, with the shear
     //! viscosity of its P / rho.
     KOKKOS_FORCEINLINE_FUNCTION void stressOf(const Particle& k, double (&S)[Dim][Dim]) const {
-        const double eta = params.viscosity.shear(params.eos.energyFromPressure(k.rho, k.P));
-        viscousStress<Dim>(k.grad_v, eta, params.viscosity.bulk_ratio * eta, S);
+        const double eta =
+            params.physical_viscosity.shear(params.eos.energyFromPressure(k.rho, k.P));
+        viscousStress<Dim>(k.grad_v, eta, params.physical_viscosity.bulk_ratio * eta, S);
     }
 
     //! Momentum and energy fluxes from a to b through their face of area A (|A| = A_norm,
@@ -285,6 +302,25 @@ struct MfmFluxPass {
     Ints evaluated_at, evaluated_step; //!< output: `evaluation` and the step, for the reactions
     Scalars dt_diffusion;              //!< viscosity only: output C h^2 / nu (locals)
 
+    //! Names each View's particle field (src/hydro/PassFields.hpp): `neighbours` for those read
+    //! at j too, whose ghost rows the driver refreshes before the pass; `own` for those read or
+    //! written at i only.
+    template <class Fields>
+    void bind(Fields& f) {
+        face.bind(f);
+        f.neighbours(c, Fields::SoundSpeed);
+        f.neighbours(step_begin, Fields::StepBegin);
+        f.neighbours(step_end, Fields::StepEnd);
+        f.own(acceleration, Fields::Acceleration);
+        f.own(rate, Fields::ThermalRate);
+        f.own(signal, Fields::SignalVelocity);
+        f.own(dt_limit, Fields::TimeStepLimit);
+        f.own(evaluated_at, Fields::EvaluatedAt);
+        f.own(evaluated_step, Fields::EvaluatedStep);
+        if constexpr (Viscosity)
+            f.own(dt_diffusion, Fields::DiffusionTimeStep);
+    }
+
     //! Per-particle sums, held in registers, and i's fields.
     struct Accumulator {
         double dp[Dim];        //!< d(m v)/dt
@@ -398,17 +434,18 @@ struct MfmFluxPass {
         // Courant condition on the particle's own size L_i = V_i^(1/d) (GIZMO's dt = 2 C L /
         // v_sig).
         const double L_i = dimensionRoot<Dim>(m_i / face.rho(i));
-        double dt_courant = a.v_sig > 0.0 ? 2.0 * face.params.courant * L_i / a.v_sig : 1e300;
+        double dt_courant = a.v_sig > 0.0 ? 2.0 * face.params.steps.courant * L_i / a.v_sig : 1e300;
         if constexpr (Viscosity) {
             const auto& params = face.params;
-            const double eta =
-                params.viscosity.shear(params.eos.energyFromPressure(face.rho(i), face.P(i)));
-            const double dt_nu = params.viscosity.diffusionStep(eta, face.rho(i), a.p_i.h);
+            const double eta = params.physical_viscosity.shear(
+                params.eos.energyFromPressure(face.rho(i), face.P(i)));
+            const double dt_nu = params.physical_viscosity.diffusionStep(eta, face.rho(i), a.p_i.h);
             dt_diffusion(i) = dt_nu;
             dt_courant = dt_nu < dt_courant ? dt_nu : dt_courant;
         }
-        const double dt = stepLimit(dt_courant, a2, face.params.acceleration_eta, 2.0 * a.p_i.h,
-                                    a.min_step, face.params.neighbour_step_ratio, tick);
+        const double dt =
+            stepLimit(dt_courant, a2, face.params.steps.acceleration_eta, 2.0 * a.p_i.h, a.min_step,
+                      face.params.steps.neighbour_step_ratio, tick);
         dt_limit(i) = dt;
         evaluated_at(i) = evaluation;
         evaluated_step(i) = a.step;

@@ -67,6 +67,18 @@ struct MfmVolumePass {
     Singles rho, condition;         //!< outputs (locals)
     SingleTensors B;                //!< output B_i (locals)
 
+    //! Names each View's particle field (src/hydro/PassFields.hpp): `neighbours` for those read
+    //! at j too, whose ghost rows the driver refreshes before the pass; `own` for those read or
+    //! written at i only.
+    template <class Fields>
+    void bind(Fields& f) {
+        f.own(m, Fields::Mass);
+        f.own(h, Fields::SmoothingLength);
+        f.own(rho, Fields::Density);
+        f.own(condition, Fields::ConditionNumber);
+        f.own(B, Fields::GradientMatrix);
+    }
+
     //! Per-particle sums, held in registers.
     struct Accumulator {
         double n;           //!< omega_i = sum W(h_i)
@@ -129,7 +141,7 @@ struct MfmVolumePass {
         for (int r = 0; r < Dim; ++r)
             for (int c = 0; c < Dim; ++c)
                 E.a[r][c] = a.E[r][c] / a.n;
-        const auto g = gradientMatrix(E, params.condition_danger);
+        const auto g = gradientMatrix(E, params.mfm.condition_danger);
         condition(i) = g.condition;
         for (int r = 0; r < Dim; ++r)
             for (int c = 0; c < Dim; ++c)
@@ -155,6 +167,23 @@ struct MfmGradientPass {
     SingleVectors grad_rho, grad_P; //!< outputs (locals)
     SingleTensors grad_v;           //!< output grad_v(i, a, b) = d v_a / d x_b (locals)
     Singles div;                    //!< output div v = trace grad_v (locals)
+
+    //! Names each View's particle field (src/hydro/PassFields.hpp): `neighbours` for those read
+    //! at j too, whose ghost rows the driver refreshes before the pass; `own` for those read or
+    //! written at i only.
+    template <class Fields>
+    void bind(Fields& f) {
+        f.own(m, Fields::Mass);
+        f.own(h, Fields::SmoothingLength);
+        f.neighbours(rho, Fields::Density);
+        f.neighbours(P, Fields::Pressure);
+        f.neighbours(v, Fields::Velocity);
+        f.own(B, Fields::GradientMatrix);
+        f.own(grad_rho, Fields::DensityGradient);
+        f.own(grad_P, Fields::PressureGradient);
+        f.own(grad_v, Fields::VelocityGradient);
+        f.own(div, Fields::VelocityDivergence);
+    }
 
     //! Per-particle sums of (f_j - f_i)(x_j - x_i) W(h_i), held in registers.
     struct Accumulator {

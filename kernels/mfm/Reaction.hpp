@@ -34,6 +34,21 @@ struct MfmReactionPass {
     Vectors closing_p, opening_p;      //!< output: momentum impulses on q (locals)
     Scalars closing_E, opening_E;      //!< output: energy impulses on q (locals)
 
+    //! Names each View's particle field (src/hydro/PassFields.hpp): `neighbours` for those read
+    //! at j too, whose ghost rows the driver refreshes before the pass; `own` for those read or
+    //! written at i only.
+    template <class Fields>
+    void bind(Fields& f) {
+        face.bind(f);
+        f.neighbours(evaluated_at, Fields::EvaluatedAt);
+        f.neighbours(evaluated_step, Fields::EvaluatedStep);
+        f.neighbours(step_end, Fields::StepEnd);
+        f.own(closing_p, Fields::ClosingImpulse);
+        f.own(opening_p, Fields::OpeningImpulse);
+        f.own(closing_E, Fields::ClosingEnergy);
+        f.own(opening_E, Fields::OpeningEnergy);
+    }
+
     //! Impulse sums, held in registers.
     struct Accumulator {
         double dp_close[Dim], dp_open[Dim]; //!< momentum

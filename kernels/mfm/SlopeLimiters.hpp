@@ -65,6 +65,21 @@ struct MfmLimiterPass {
     SingleVectors grad_rho, grad_P; //!< locals, limited in place
     SingleTensors grad_v;           //!< locals, limited in place
 
+    //! Names each View's particle field (src/hydro/PassFields.hpp): `neighbours` for those read
+    //! at j too, whose ghost rows the driver refreshes before the pass; `own` for those read or
+    //! written at i only.
+    template <class Fields>
+    void bind(Fields& f) {
+        f.neighbours(h, Fields::SmoothingLength);
+        f.neighbours(rho, Fields::Density);
+        f.neighbours(P, Fields::Pressure);
+        f.neighbours(v, Fields::Velocity);
+        f.own(condition, Fields::ConditionNumber);
+        f.own(grad_rho, Fields::DensityGradient);
+        f.own(grad_P, Fields::PressureGradient);
+        f.own(grad_v, Fields::VelocityGradient);
+    }
+
     //! Extremes per quantity, held in registers.
     struct Accumulator {
         double phi[Q];                 //!< phi_i
@@ -139,9 +154,9 @@ struct MfmLimiterPass {
 
     //! Scales each gradient by its alpha_i.
     KOKKOS_INLINE_FUNCTION void finish(int i, const Accumulator& a) const {
-        const double beta = params.gizmo_limiter
-                                ? gizmoBeta(condition(i), params.beta_min, params.beta_max,
-                                            params.condition_critical)
+        const double beta = params.gizmoLimiter()
+                                ? gizmoBeta(condition(i), params.mfm.beta_min, params.mfm.beta_max,
+                                            params.mfm.condition_critical)
                                 : 1.0;
         double alpha[Q];
         for (int q = 0; q < Q; ++q)

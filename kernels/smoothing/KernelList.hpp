@@ -1,4 +1,7 @@
-//! \brief The list of smoothing kernels billow builds; adding a kernel is one line here.
+//! \brief The one list of smoothing kernels: adding a kernel is its file and one entry here. The
+//! list is the deck's kernel names (hydro.kernel, in this order), the default of CMake's
+//! BILLOW_KERNELS (CMakeLists.txt reads the AllKernelDefs line) and the typed property tests'
+//! cases (tests/unit/SmoothingKernels.cpp).
 #pragma once
 
 #include "smoothing/CubicSpline.hpp"
@@ -12,7 +15,8 @@ namespace billow::kernels {
 template <class... Defs>
 struct KernelDefList {};
 
-//! Every kernel selectable with `hydro.kernel`.
+//! Every kernel selectable with `hydro.kernel`. Keep it one `KernelDefList<...>` of type names:
+//! CMake reads it.
 using AllKernelDefs =
     KernelDefList<CubicSplineDef, QuinticSplineDef, WendlandC2Def, WendlandC4Def, WendlandC6Def>;
 

@@ -38,6 +38,30 @@ struct SphDensityPass {
     Singles c;                      //!< sound speeds of the last evaluation (locals and ghosts)
     Singles rho, omega, div, curl, balsara, alpha, alpha_c; //!< outputs (locals)
 
+    //! Names each View's particle field (src/hydro/PassFields.hpp): `neighbours` for those read
+    //! at j too, whose ghost rows the driver refreshes before the pass; `own` for those read or
+    //! written at i only.
+    template <class Fields>
+    void bind(Fields& f) {
+        f.neighbours(m, Fields::Mass);
+        f.neighbours(v, Fields::Velocity);
+        if constexpr (Conduction)
+            f.neighbours(u, Fields::InternalEnergy);
+        f.neighbours(div_previous, Fields::PreviousDivergence);
+        f.neighbours(c, Fields::SoundSpeed);
+        f.own(thermal, f.thermal());
+        f.own(h, Fields::SmoothingLength);
+        f.own(step_begin, Fields::StepBegin);
+        f.own(rho, Fields::Density);
+        f.own(omega, Fields::Omega);
+        f.own(div, Fields::VelocityDivergence);
+        f.own(curl, Fields::VelocityCurl);
+        f.own(balsara, Fields::BalsaraSwitch);
+        f.own(alpha, Fields::ViscosityAlpha);
+        if constexpr (Conduction)
+            f.own(alpha_c, Fields::ConductivityAlpha);
+    }
+
     //! Per-particle sums, held in registers.
     struct Accumulator {
         double n;           //!< sum W(h_i): number density
@@ -179,11 +203,12 @@ struct SphDensityPass {
         div(i) = div_i;
         curl(i) = curl_i;
 
-        const double P_i = params.entropy ? thermal(i) * math::pow(rho_i, params.eos.gamma)
-                                          : params.eos.pressureFromEnergy(rho_i, thermal(i));
+        const double P_i = params.entropy() ? thermal(i) * math::pow(rho_i, params.eos.gamma)
+                                            : params.eos.pressureFromEnergy(rho_i, thermal(i));
         const double c_i = params.eos.soundSpeed(rho_i, P_i);
-        balsara(i) = params.balsara ? balsaraSwitch(div_i, curl_i, c_i, h_i) : 1.0;
-        if (params.cullen_dehnen) {
+        balsara(i) =
+            params.artificial_viscosity.balsara ? balsaraSwitch(div_i, curl_i, c_i, h_i) : 1.0;
+        if (params.artificial_viscosity.mode == ViscositySwitch::CullenDehnen) {
             const double dt = (ti_now - step_begin(i)) * tick;
             CullenDehnenState cd;
             cd.alpha = alpha(i);
@@ -194,16 +219,18 @@ struct SphDensityPass {
             cd.h = 2.0 * h_i; // Gadget's and Cullen & Dehnen's h is the support radius
             cd.v_sig = a.v_sig > c_i ? a.v_sig : c_i;
             cd.dt = dt;
-            alpha(i) =
-                cullenDehnenAlpha(cd, params.alpha_min, params.alpha_max, params.decay_length);
+            alpha(i) = cullenDehnenAlpha(cd, params.artificial_viscosity.alpha_min,
+                                         params.artificial_viscosity.alpha_max,
+                                         params.artificial_viscosity.decay_length);
         }
         if constexpr (Conduction) {
-            if (params.conduction_time_dependent) {
+            if (params.conductivity.mode == ConductivityMode::TimeDependent) {
                 double g2 = 0.0;
                 for (int d = 0; d < Dim; ++d)
                     g2 += a.grad_u[d] * a.grad_u[d];
                 alpha_c(i) = timeDependentConductivity(2.0 * h_i, math::sqrt(g2) / rho_i, a.u_i,
-                                                       params.alpha_c_min, params.alpha_c_max);
+                                                       params.conductivity.alpha_min,
+                                                       params.conductivity.alpha_max);
             }
         }
     }

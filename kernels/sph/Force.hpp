@@ -43,6 +43,36 @@ struct SphForcePass {
     Scalars dt_limit;                         //!< output time-step limit (locals)
     Scalars dt_diffusion;                     //!< viscosity only: output C h^2 / nu (locals)
 
+    //! Names each View's particle field (src/hydro/PassFields.hpp): `neighbours` for those read
+    //! at j too, whose ghost rows the driver refreshes before the pass; `own` for those read or
+    //! written at i only.
+    template <class Fields>
+    void bind(Fields& f) {
+        f.neighbours(m, Fields::Mass);
+        f.neighbours(h, Fields::SmoothingLength);
+        f.neighbours(rho, Fields::Density);
+        f.neighbours(P, Fields::Pressure);
+        f.neighbours(omega, Fields::Omega);
+        f.neighbours(c, Fields::SoundSpeed);
+        f.neighbours(alpha, Fields::ViscosityAlpha);
+        f.neighbours(balsara, Fields::BalsaraSwitch);
+        f.neighbours(v, Fields::Velocity);
+        if constexpr (Conduction) {
+            f.neighbours(u, Fields::InternalEnergy);
+            f.neighbours(alpha_c, Fields::ConductivityAlpha);
+        }
+        if constexpr (Viscosity) {
+            f.neighbours(grad_v, Fields::ViscousVelocityGradient);
+            f.own(dt_diffusion, Fields::DiffusionTimeStep);
+        }
+        f.neighbours(step_begin, Fields::StepBegin);
+        f.neighbours(step_end, Fields::StepEnd);
+        f.own(acceleration, Fields::Acceleration);
+        f.own(rate, Fields::ThermalRate);
+        f.own(signal, Fields::SignalVelocity);
+        f.own(dt_limit, Fields::TimeStepLimit);
+    }
+
     //! Per-particle sums, held in registers.
     struct Accumulator {
         double a[Dim];  //!< acceleration
@@ -61,7 +91,7 @@ struct SphForcePass {
     //! The viscous stress of particle k (eq. 4.21) and its shear viscosity.
     KOKKOS_INLINE_FUNCTION double stressOf(int k, double (&G)[Dim][Dim],
                                            double (&S)[Dim][Dim]) const {
-        return particleStress<Dim>(params.viscosity, grad_v, k,
+        return particleStress<Dim>(params.physical_viscosity, grad_v, k,
                                    params.eos.energyFromPressure(rho(k), P(k)), G, S);
     }
 
@@ -150,7 +180,7 @@ struct SphForcePass {
 
         // Artificial viscosity (eq. 2.11-2.13).
         const double c_j = c(j);
-        const double v_sig = signalVelocity(a.c_i, c_j, w, params.beta);
+        const double v_sig = signalVelocity(a.c_i, c_j, w, params.artificial_viscosity.beta);
         t.v_sig[l] = counts ? v_sig : 0.0;
         const double inv_rho_ij = 2.0 / (a.rho_i + rho_j);
         const double F_bar = 0.5 * (F_i + F_j);
@@ -216,20 +246,20 @@ struct SphForcePass {
         // Viscous heating S_i : G_i / rho_i (eq. 4.32; eq. 4.31 for the entropy) is exactly the
         // work of the pair forces above with the gradient of eq. 4.22, so energy is conserved.
         const double du_diss = Viscosity ? a.du_diss + a.heating : a.du_diss;
-        rate(i) = params.entropy ? params.eos.entropyRate(a.rho_i, du_diss)
-                                 : a.P_term_i * a.du_pdv + du_diss;
+        rate(i) = params.entropy() ? params.eos.entropyRate(a.rho_i, du_diss)
+                                   : a.P_term_i * a.du_pdv + du_diss;
         signal(i) = a.v_sig;
         // Courant condition dt = C H / v_sig (eq. 2.20) and dt = sqrt(2 eta H / |a|), with H = 2h
         // the support radius (Gadget's h, for which the thesis' C = 0.15 was chosen).
         const double H_i = 2.0 * a.h_i;
-        double dt_courant = a.v_sig > 0.0 ? params.courant * H_i / a.v_sig : 1e300;
+        double dt_courant = a.v_sig > 0.0 ? params.steps.courant * H_i / a.v_sig : 1e300;
         if constexpr (Viscosity) {
-            const double dt_nu = params.viscosity.diffusionStep(a.eta_i, a.rho_i, a.h_i);
+            const double dt_nu = params.physical_viscosity.diffusionStep(a.eta_i, a.rho_i, a.h_i);
             dt_diffusion(i) = dt_nu;
             dt_courant = dt_nu < dt_courant ? dt_nu : dt_courant;
         }
-        const double dt = stepLimit(dt_courant, a2, params.acceleration_eta, H_i, a.min_step,
-                                    params.neighbour_step_ratio, tick);
+        const double dt = stepLimit(dt_courant, a2, params.steps.acceleration_eta, H_i, a.min_step,
+                                    params.steps.neighbour_step_ratio, tick);
         dt_limit(i) = dt;
     }
 };

@@ -40,6 +40,23 @@ struct WakeUpPass {
     Scalars rate, kick_thermal;          //!< locals
     Kokkos::View<int, Mem> woken;        //!< count of woken particles (one atomic per row)
 
+    //! Names each View's particle field (src/hydro/PassFields.hpp): `neighbours` for those read
+    //! at j too, whose ghost rows the driver refreshes before the pass; `own` for those read or
+    //! written at i only.
+    template <class Fields>
+    void bind(Fields& f) {
+        f.neighbours(v, Fields::Velocity);
+        f.neighbours(h, Fields::SmoothingLength);
+        f.neighbours(c, Fields::SoundSpeed);
+        f.neighbours(step_begin, Fields::StepBegin);
+        f.neighbours(step_end, Fields::StepEnd);
+        f.own(signal, Fields::SignalVelocity);
+        f.own(acceleration, Fields::Acceleration);
+        f.own(kick_velocity, Fields::KickVelocity);
+        f.own(rate, Fields::ThermalRate);
+        f.own(kick_thermal, Fields::KickThermal);
+    }
+
     //! Shortest waking step found so far (0: none).
     struct Accumulator {
         int wake_step;     //!< new step length of j, or 0
@@ -64,8 +81,8 @@ struct WakeUpPass {
     KOKKOS_INLINE_FUNCTION void interact(int j, int i, const PairGeometry<Dim>& pair,
                                          Accumulator& a) const {
         (void)j;
-        // r2, not r: most neighbours are inactive, and a test of r let GCC take the square
-        // root ahead of the step test on every pair (-fno-trapping-math; 3.4 x the time).
+        // r2, not r: most neighbours are inactive, and a test of r lets GCC take the square
+        // root ahead of the step test on every pair (under -fno-trapping-math).
         if (step_begin(i) != ti_now || !(pair.r2 > 0.0))
             return;
         const double H = support * (h(i) > a.h_j ? h(i) : a.h_j);

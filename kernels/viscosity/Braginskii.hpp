@@ -9,6 +9,25 @@
 
 namespace billow::kernels {
 
+//! Which physical viscosity a run has (physical_viscosity.mode).
+enum class PhysicalViscosityMode {
+    Off,        //!< none: the passes are compiled without it
+    Braginskii, //!< eta(T) of eq. 4.3
+    Constant    //!< a constant eta
+};
+
+//! The deck's `physical_viscosity` section (thesis chapter 4), in the deck's units; the run
+//! turns it into the coefficients below (src/hydro/PhysicalViscosityModel.hpp).
+struct PhysicalViscosityOptions {
+    PhysicalViscosityMode mode = PhysicalViscosityMode::Off; //!< off | braginskii | constant
+    double shear_fraction = 1.0;      //!< braginskii: fraction of eta (thesis table 4.1)
+    double temperature = 0.0;         //!< braginskii: fixed T in K (0: each particle's T)
+    double coulomb_logarithm = 37.8;  //!< braginskii: ln Lambda (Sijacki & Springel 2006)
+    double shear_viscosity = 0.0;     //!< constant: eta in internal units
+    double bulk_ratio = 0.0;          //!< zeta / eta
+    double diffusion_courant = 0.125; //!< C of dt <= C h^2 / nu
+};
+
 //! The viscosity model and its coefficients in internal units (docs/schemes/viscosity.md).
 struct PhysicalViscosity {
     bool braginskii = false;   //!< eta = eta_per_T52 T^(5/2) (eq. 4.3), else eta = eta_constant
@@ -21,8 +40,8 @@ struct PhysicalViscosity {
 
     //! Shear viscosity eta of gas with specific internal energy u. Every member is loaded and
     //! combined without a condition: GCC 12 sinks a load used under one into it, a masked load
-    //! in the SPH force and MFM flux lane loops, which it then does not vectorise (the viscous
-    //! SPH force ran 2.3 x slower; docs/performance.md). Products with 1 and 0 choose exactly
+    //! in the SPH force and MFM flux lane loops, which it then does not vectorise. Products with
+    //! 1 and 0 choose exactly
     //! where T_per_u max(u, 0) is finite; an infinite u gives NaN (0 inf), where a branch gave
     //! the other model's value.
     BILLOW_FUNCTION double shear(double u) const {

@@ -24,6 +24,18 @@ struct SphVelocityGradientPass {
     Singles rho;    //!< densities (locals)
     Tensors grad_v; //!< output G_i (locals), in double: see Field::ViscousVelocityGradient
 
+    //! Names each View's particle field (src/hydro/PassFields.hpp): `neighbours` for those read
+    //! at j too, whose ghost rows the driver refreshes before the pass; `own` for those read or
+    //! written at i only.
+    template <class Fields>
+    void bind(Fields& f) {
+        f.neighbours(m, Fields::Mass);
+        f.neighbours(v, Fields::Velocity);
+        f.own(h, Fields::SmoothingLength);
+        f.own(rho, Fields::Density);
+        f.own(grad_v, Fields::ViscousVelocityGradient);
+    }
+
     //! Per-particle sums, held in registers.
     struct Accumulator {
         double G[Dim][Dim]; //!< sum m_j (v_j - v_i)_a (grad W)_b

@@ -24,10 +24,9 @@ std::string number(double x) {
 
 } // namespace
 
-KhiAnalysis::KhiAnalysis(const io::AnalysisParams& params, double gamma)
-    : _params(params), _gamma(gamma) {}
+KhiAnalysis::KhiAnalysis(const KhiOptions& params, double gamma) : _params(params), _gamma(gamma) {}
 
-void KhiAnalysis::add(const io::ParticleData& data, const std::string& source) {
+void KhiAnalysis::add(const ParticleData& data, const std::string& source) {
     const KhiFrame f = frameOf(data, source);
     if (!_reference)
         _reference = referenceOf(f, _params);
@@ -35,7 +34,7 @@ void KhiAnalysis::add(const io::ParticleData& data, const std::string& source) {
     KhiRow row;
     row.time = f.time;
     row.height = billowHeight(f, ref, _params.height_bins, _params.purity);
-    row.mode = modeAmplitude(f, ref, _params.mode_sum == "mcnally");
+    row.mode = modeAmplitude(f, ref, _params.mode_sum == ModeSum::McNally);
     row.energy = energies(f, _gamma);
     row.width = interfaceWidth(f, ref, _params.width_density_bins, _params.width_bins);
     row.mixed = mixedFraction(f, ref, _params.mixed_threshold);

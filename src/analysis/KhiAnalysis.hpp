@@ -38,7 +38,7 @@ struct KhiSummary {
 class KhiAnalysis {
 public:
     //! Diagnostics with `params` for a gas of adiabatic index `gamma`.
-    KhiAnalysis(const io::AnalysisParams& params, double gamma);
+    KhiAnalysis(const KhiOptions& params, double gamma);
 
     //! The snapshot datasets a frame needs besides positions, velocities, masses and u.
     static const std::vector<std::string>& snapshotDatasets() {
@@ -48,7 +48,7 @@ public:
     }
 
     //! Adds a frame (the first one is the reference); `source` names it in errors.
-    void add(const io::ParticleData& frame, const std::string& source);
+    void add(const ParticleData& frame, const std::string& source);
     //! The rows so far.
     const std::vector<KhiRow>& rows() const { return _rows; }
     //! Growth rates and the mean viscosity over the rows so far.
@@ -58,7 +58,7 @@ public:
     void write(const std::string& directory) const;
 
 private:
-    io::AnalysisParams _params;
+    KhiOptions _params;
     double _gamma;
     std::optional<KhiReference> _reference;
     std::vector<KhiRow> _rows;

@@ -13,7 +13,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-const io::Dataset* findDataset(const io::ParticleData& p, const std::string& name) {
+const Dataset* findDataset(const ParticleData& p, const std::string& name) {
     for (const auto& d : p.extra)
         if (d.name == name)
             return &d;
@@ -51,7 +51,7 @@ void binSums(const KhiFrame& f, int bins, const Value& value, std::vector<double
 
 } // namespace
 
-KhiFrame frameOf(const io::ParticleData& p, const std::string& source) {
+KhiFrame frameOf(const ParticleData& p, const std::string& source) {
     KhiFrame f;
     f.dimension = p.dimension;
     f.box = p.box;
@@ -65,14 +65,14 @@ KhiFrame frameOf(const io::ParticleData& p, const std::string& source) {
     if (p.smoothing_length.size() != p.size())
         throw std::runtime_error(source + ": no SmoothingLength for the KHI diagnostics");
     f.H = p.smoothing_length.data();
-    const io::Dataset* rho = findDataset(p, "Density");
-    const io::Dataset* P = findDataset(p, "Pressure");
+    const Dataset* rho = findDataset(p, "Density");
+    const Dataset* P = findDataset(p, "Pressure");
     if (!rho || !P)
         throw std::runtime_error(source + ": the KHI diagnostics need Density and Pressure");
     f.rho = rho->data.data();
     f.P = P->data.data();
-    const io::Dataset* dt_nu = findDataset(p, "ViscousDiffusionTimeStep");
-    const io::Dataset* dt = findDataset(p, "TimeStepLimit");
+    const Dataset* dt_nu = findDataset(p, "ViscousDiffusionTimeStep");
+    const Dataset* dt = findDataset(p, "TimeStepLimit");
     if (dt_nu && dt) {
         f.dt_nu = dt_nu->data.data();
         f.dt = dt->data.data();
@@ -84,7 +84,7 @@ bool KhiReference::inner(std::int64_t id) const {
     return std::binary_search(inner_ids.begin(), inner_ids.end(), id);
 }
 
-KhiReference referenceOf(const KhiFrame& f, const io::AnalysisParams& params) {
+KhiReference referenceOf(const KhiFrame& f, const KhiOptions& params) {
     KhiReference ref;
     ref.wavelength = params.wavelength > 0.0 ? params.wavelength : 0.5 * f.box[0];
     ref.interface = params.interface > 0.0 ? params.interface : 0.25 * f.box[1];

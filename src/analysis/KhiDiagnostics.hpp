@@ -6,8 +6,8 @@
 //! layer (dense in the thesis) is |y'| < y_int at t = 0, and the analysis uses y' >= 0.
 #pragma once
 
-#include "io/Params.hpp"
-#include "io/ParticleData.hpp"
+#include "analysis/KhiOptions.hpp"
+#include "core/ParticleData.hpp"
 
 #include <cstdint>
 #include <string>
@@ -35,7 +35,7 @@ struct KhiFrame {
 
 //! A frame over host data with Density and Pressure datasets; throws std::runtime_error
 //! naming `source` when one is missing.
-KhiFrame frameOf(const io::ParticleData& p, const std::string& source);
+KhiFrame frameOf(const ParticleData& p, const std::string& source);
 
 //! What the initial state fixes: colours and the reference densities and velocities.
 struct KhiReference {
@@ -51,7 +51,7 @@ struct KhiReference {
 };
 
 //! The reference of the initial frame `f` under `params`.
-KhiReference referenceOf(const KhiFrame& f, const io::AnalysisParams& params);
+KhiReference referenceOf(const KhiFrame& f, const KhiOptions& params);
 
 //! Billow height (thesis 3.1): in y' in [0, L_y / 2) cut into `bins`, the lower edge of the
 //! lowest bin at least `purity` outer-coloured less the upper edge of the highest bin at

@@ -2,9 +2,9 @@
 #include "app/Analyse.hpp"
 
 #include "analysis/KhiAnalysis.hpp"
+#include "app/RunOptions.hpp"
 #include "io/Deck.hpp"
 #include "io/InitialConditions.hpp"
-#include "io/Params.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -21,8 +21,8 @@ int analyseRun(const std::string& directory, const std::vector<std::string>& ove
     io::Deck deck = io::Deck::fromFile(deck_path.string());
     for (const auto& o : overrides)
         deck.applyOverride(o);
-    const io::SceneParams scene = io::SceneParams::read(deck);
-    const io::AnalysisParams params = io::AnalysisParams::read(deck);
+    const SceneOptions scene = readSceneOptions(deck);
+    const analysis::KhiOptions params = readKhiOptions(deck);
 
     std::vector<fs::path> snapshots;
     for (const auto& entry : fs::directory_iterator(dir)) {

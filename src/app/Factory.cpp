@@ -1,13 +1,15 @@
-//! \brief Deck -> initial conditions -> Simulation<Scheme<Kernel, Dim>>.
+//! \brief Deck -> initial conditions -> the compiled scheme -> Simulation.
 #include "app/Factory.hpp"
 
-#include "app/Registry.hpp"
+#include "app/Simulation.hpp"
+
 #include "comm/AgreeOnError.hpp"
 #include "comm/GatherParticles.hpp"
 #include "core/Fields.hpp"
+#include "core/InputError.hpp"
 #include "core/Types.hpp"
+#include "hydro/SchemeRegistry.hpp"
 #include "io/InitialConditions.hpp"
-#include "io/InputError.hpp"
 #include "io/Restart.hpp"
 #include "scenes/Generators.hpp"
 
@@ -20,7 +22,7 @@ namespace billow {
 
 namespace {
 
-void reconcileBox(io::RunConfig& config, io::ParticleData& ics, const io::Deck& deck) {
+void reconcileBox(RunOptions& config, ParticleData& ics, const io::Deck& deck) {
     auto& scene = config.scene;
     if (ics.box.empty() && scene.box.empty())
         throw InputError(deck.name() + ": key 'scene.box' is missing and the IC file " +
@@ -41,7 +43,7 @@ void reconcileBox(io::RunConfig& config, io::ParticleData& ics, const io::Deck& 
 }
 
 // This rank's part of the ICs (`ics`), wrapped into a periodic box.
-void placeInBox(io::ParticleData& ics, const io::SceneParams& scene, const std::string& source) {
+void placeInBox(ParticleData& ics, const SceneOptions& scene, const std::string& source) {
     if (ics.size() > static_cast<std::size_t>(std::numeric_limits<Index>::max() / 4))
         throw InputError(source + ": " + std::to_string(ics.size()) +
                          " particles exceed what one rank indexes (" +
@@ -60,11 +62,11 @@ void placeInBox(io::ParticleData& ics, const io::SceneParams& scene, const std::
 
 } // namespace
 
-io::ParticleData loadInitialConditions(io::Deck& deck, io::RunConfig& config) {
+ParticleData loadInitialConditions(io::Deck& deck, RunOptions& config) {
     const auto& scene = config.scene;
     // Each rank holds its share: read in parallel, or generated whole and sliced.
     const Communicator& comm = Communicator::world();
-    io::ParticleData ics;
+    ParticleData ics;
     std::string source;
     if (!scene.ic_file.empty()) {
         ics = io::readInitialConditions(scene.ic_file, scene.dimension, comm);
@@ -96,32 +98,38 @@ io::ParticleData loadInitialConditions(io::Deck& deck, io::RunConfig& config) {
 namespace {
 
 // The compiled Simulation for `c`'s scheme, kernel and dimension, built from `ics`.
-std::unique_ptr<SimulationBase> makeSimulation(const io::RunConfig& c, const io::Deck& deck,
-                                               const io::ParticleData& ics) {
+std::unique_ptr<Simulation> makeSimulation(const RunOptions& c, const io::Deck& deck,
+                                           const ParticleData& ics) {
     // Options that change a pass' pair body select a compiled variant of the scheme.
-    std::string variant = c.hydro.scheme;
-    if (c.hydro.scheme == "sph" && c.conductivity.mode != "off")
-        variant += "+conduction";
-    if (c.hydro.scheme == "mfm" && c.mfm.riemann != "hllc")
-        variant += "+" + c.mfm.riemann;
-    if (c.physical_viscosity.mode != "off")
-        variant += "+viscosity";
-    for (const auto& entry : compiledSimulations())
-        if (variant == entry.scheme && c.hydro.kernel == entry.kernel &&
-            c.scene.dimension == entry.dimension)
-            return entry.make(c, deck, ics);
-    throw InputError(deck.name() + ": this build of billow has no " + variant +
-                     " scheme with kernel " + c.hydro.kernel + " in " +
-                     std::to_string(c.scene.dimension) +
-                     "D (CMake options BILLOW_KERNELS and BILLOW_DIMENSIONS choose what is built)");
+    const SchemeVariant variant = variantOf(c);
+    const RegistryEntry* entry = findScheme(variant, c.hydro.kernel, c.scene.dimension);
+    if (!entry)
+        throw InputError(
+            deck.name() + ": this build of billow has no " + variantName(variant) +
+            " scheme with kernel " + c.hydro.kernel + " in " + std::to_string(c.scene.dimension) +
+            "D (CMake options BILLOW_KERNELS and BILLOW_DIMENSIONS choose what is built)");
+    return std::make_unique<Simulation>(
+        c, deck, makeStepper(entry->make(schemeParamsOf(c)), c, ics, deck.name()));
 }
 
 } // namespace
 
+PreparedRun::PreparedRun() = default;
+PreparedRun::PreparedRun(PreparedRun&&) noexcept = default;
+PreparedRun::~PreparedRun() = default;
+
+int PreparedRun::run() {
+    return sim->run();
+}
+
+std::string PreparedRun::describe() const {
+    return sim->describe();
+}
+
 PreparedRun prepareRun(io::Deck& deck) {
     PreparedRun run;
-    run.config = io::RunConfig::read(deck);
-    const io::ParticleData ics = loadInitialConditions(deck, run.config);
+    run.config = readRunOptions(deck);
+    const ParticleData ics = loadInitialConditions(deck, run.config);
     run.sim = makeSimulation(run.config, deck, ics);
     return run;
 }
@@ -135,7 +143,7 @@ PreparedRun prepareRestart(const std::string& path, const std::vector<std::strin
     for (const auto& o : overrides)
         deck.applyOverride(o);
     PreparedRun run;
-    run.config = io::RunConfig::read(deck);
+    run.config = readRunOptions(deck);
     std::vector<std::string> fields;
     for (int k = 0; k < kFieldCount; ++k)
         fields.push_back(nameOf(static_cast<Field>(k)));
@@ -143,7 +151,7 @@ PreparedRun prepareRestart(const std::string& path, const std::vector<std::strin
     fields.push_back("ListSmoothingLength");
     // Each rank reads its share of the rows; restore() sends every particle to its owner.
     const Communicator& comm = Communicator::world();
-    const io::ParticleData share = io::readSnapshot(path, run.config.scene.dimension, fields, comm);
+    const ParticleData share = io::readSnapshot(path, run.config.scene.dimension, fields, comm);
     const auto lasts = comm.allGather(share.ids.empty() ? std::numeric_limits<long long>::min()
                                                         : share.ids.back());
     bool sorted = std::is_sorted(share.ids.begin(), share.ids.end());

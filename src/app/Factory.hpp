@@ -1,10 +1,10 @@
-//! \brief Maps a deck to a compiled Simulation<Scheme<Kernel, Dim>> (the only run-time dispatch).
+//! \brief Maps a deck to a compiled scheme, kernel and dimension, and its Simulation (the only
+//! run-time dispatch).
 #pragma once
 
-#include "app/SimulationBase.hpp"
+#include "app/RunOptions.hpp"
+#include "core/ParticleData.hpp"
 #include "io/Deck.hpp"
-#include "io/Params.hpp"
-#include "io/ParticleData.hpp"
 
 #include <memory>
 #include <string>
@@ -12,10 +12,20 @@
 
 namespace billow {
 
+class Simulation;
+
 //! A deck read, its initial conditions loaded and validated, and the simulation built.
 struct PreparedRun {
-    io::RunConfig config;                //!< resolved parameters
-    std::unique_ptr<SimulationBase> sim; //!< ready to run
+    RunOptions config;               //!< resolved options
+    std::unique_ptr<Simulation> sim; //!< ready to run
+
+    PreparedRun();
+    PreparedRun(PreparedRun&&) noexcept;
+    ~PreparedRun();
+    //! Runs the simulation to its end time; returns the process exit code.
+    int run();
+    //! One line describing the compiled configuration (scheme, kernel, dimension, N).
+    std::string describe() const;
 };
 
 //! Reads the deck, loads or generates the initial conditions and builds the simulation.
@@ -28,6 +38,6 @@ PreparedRun prepareRun(io::Deck& deck);
 PreparedRun prepareRestart(const std::string& path, const std::vector<std::string>& overrides);
 
 //! Loads (file) or generates the initial conditions of `config` and reconciles the box.
-io::ParticleData loadInitialConditions(io::Deck& deck, io::RunConfig& config);
+ParticleData loadInitialConditions(io::Deck& deck, RunOptions& config);
 
 } // namespace billow

@@ -5,7 +5,7 @@
 #include "app/Factory.hpp"
 #include "comm/Communicator.hpp"
 #include "core/BadStateError.hpp"
-#include "io/InputError.hpp"
+#include "core/InputError.hpp"
 
 #include <Kokkos_Core.hpp>
 
@@ -85,12 +85,12 @@ int execute(const Command& c) {
         if (!c.deck.empty())
             throw billow::InputError("--restart takes its deck from the restart file; drop '" +
                                      c.deck + "' (use --set to change keys)");
-        return billow::prepareRestart(c.restart, c.overrides).sim->run();
+        return billow::prepareRestart(c.restart, c.overrides).run();
     }
     if (c.verb == "run") {
         auto deck = loadDeck(c);
         auto prepared = billow::prepareRun(deck);
-        return prepared.sim->run();
+        return prepared.run();
     }
     if (c.verb == "analyse" || c.verb == "analyze") {
         if (c.deck.empty())
@@ -102,7 +102,7 @@ int execute(const Command& c) {
             throw billow::InputError("check needs a DECK");
         auto deck = loadDeck(c);
         auto prepared = billow::prepareRun(deck);
-        std::printf("# %s: valid (%s)\n%s", deck.name().c_str(), prepared.sim->describe().c_str(),
+        std::printf("# %s: valid (%s)\n%s", deck.name().c_str(), prepared.describe().c_str(),
                     deck.resolvedText().c_str());
         return 0;
     }

@@ -1,7 +1,7 @@
 //! \brief The failing ranks' messages travel to rank 0; every rank then throws.
 #include "comm/AgreeOnError.hpp"
 
-#include "io/InputError.hpp"
+#include "core/InputError.hpp"
 
 #include <string>
 #include <vector>

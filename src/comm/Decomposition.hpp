@@ -14,6 +14,11 @@
 
 namespace billow {
 
+//! The deck's `parallel` section: how the ranks share the work (ignored on one rank).
+struct ParallelOptions {
+    double imbalance = 1.1; //!< bisect the domains again when max work / mean work exceeds this
+};
+
 //! One node of the cut tree: an inner node cuts along `dim` at `cut` (x < cut goes to `left`);
 //! a leaf (left < 0) is rank `rank`'s domain.
 struct CutNode {

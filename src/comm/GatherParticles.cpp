@@ -15,14 +15,14 @@ namespace {
 static_assert(sizeof(std::int64_t) == sizeof(double), "IDs travel as 8-byte words");
 
 // Per particle: 3 coordinates, 3 velocities, mass, u, support, id, then the extra columns.
-std::size_t doublesPerParticle(const io::ParticleData& p) {
+std::size_t doublesPerParticle(const ParticleData& p) {
     std::size_t n = 3 + 3 + 1 + 1 + 1 + 1;
     for (const auto& e : p.extra)
         n += e.columns;
     return n;
 }
 
-void packRow(const io::ParticleData& p, std::size_t i, double* row) {
+void packRow(const ParticleData& p, std::size_t i, double* row) {
     for (int d = 0; d < 3; ++d) {
         row[d] = p.coordinates[3 * i + d];
         row[3 + d] = p.velocities[3 * i + d];
@@ -37,7 +37,7 @@ void packRow(const io::ParticleData& p, std::size_t i, double* row) {
             row[at++] = e.data[e.columns * i + c];
 }
 
-std::vector<double> packRows(const io::ParticleData& p) {
+std::vector<double> packRows(const ParticleData& p) {
     const std::size_t per = doublesPerParticle(p);
     std::vector<double> rows(per * p.size());
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -61,8 +61,8 @@ std::vector<double> rowsOf(const std::vector<char>& bytes) {
 
 // `like`'s metadata and dataset names, without its particles (a copy of `like` would hold
 // a whole second set while the caller fills this one).
-io::ParticleData emptyLike(const io::ParticleData& like) {
-    io::ParticleData out;
+ParticleData emptyLike(const ParticleData& like) {
+    ParticleData out;
     out.dimension = like.dimension;
     out.box = like.box;
     out.time = like.time;
@@ -76,7 +76,7 @@ io::ParticleData emptyLike(const io::ParticleData& like) {
 // The particles in `rows` (as packRow writes them), sorted by ID, with `like`'s metadata and
 // dataset names. Takes the rows by value, so that a caller done with them moves them in and
 // a snapshot's staging holds one packed copy, not two.
-io::ParticleData unpackSorted(std::vector<double> rows, const io::ParticleData& like) {
+ParticleData unpackSorted(std::vector<double> rows, const ParticleData& like) {
     const std::size_t per = doublesPerParticle(like);
     const std::size_t n = rows.size() / per;
     std::vector<std::size_t> order(n);
@@ -85,7 +85,7 @@ io::ParticleData unpackSorted(std::vector<double> rows, const io::ParticleData& 
         return idOfRow(&rows[per * a]) < idOfRow(&rows[per * b]);
     });
 
-    io::ParticleData out = emptyLike(like);
+    ParticleData out = emptyLike(like);
     out.coordinates.assign(3 * n, 0.0);
     out.velocities.assign(3 * n, 0.0);
     out.masses.resize(n);
@@ -182,7 +182,7 @@ void permuteRows(std::vector<T>& values, std::size_t columns,
 
 // `p` sorted by ID in place (the stable order unpackSorted gives), holding one extra dataset
 // at a time instead of packed rows and a second set.
-io::ParticleData sortedById(io::ParticleData p) {
+ParticleData sortedById(ParticleData p) {
     std::vector<std::size_t> order(p.size());
     std::iota(order.begin(), order.end(), std::size_t(0));
     std::stable_sort(order.begin(), order.end(),
@@ -202,8 +202,8 @@ io::ParticleData sortedById(io::ParticleData p) {
 
 } // namespace
 
-io::ParticleData orderById(io::ParticleData local, const Communicator& comm) {
-    io::ParticleData block;
+ParticleData orderById(ParticleData local, const Communicator& comm) {
+    ParticleData block;
     if (comm.size() == 1) {
         block = sortedById(std::move(local));
     } else {
@@ -213,8 +213,8 @@ io::ParticleData orderById(io::ParticleData local, const Communicator& comm) {
             dest[i] = ranges.rankOf(local.ids[i]);
         std::vector<double> rows = packRows(local);
         const std::size_t per = doublesPerParticle(local);
-        const io::ParticleData like = emptyLike(local);
-        local = io::ParticleData(); // freed before the exchange
+        const ParticleData like = emptyLike(local);
+        local = ParticleData(); // freed before the exchange
         block = unpackSorted(sendRows(std::move(rows), per, dest, comm), like);
     }
     const auto counts = comm.allGather(static_cast<long long>(block.size()));
@@ -227,7 +227,7 @@ io::ParticleData orderById(io::ParticleData local, const Communicator& comm) {
     return block;
 }
 
-io::ParticleData gatherParticles(const io::ParticleData& local, const Communicator& comm) {
+ParticleData gatherParticles(const ParticleData& local, const Communicator& comm) {
     // Rank 0 sorts what arrives, so `local` may be in any order (an orderById block arrives
     // sorted already, which the stable sort passes through quickly).
     std::vector<double> rows = packRows(local);
@@ -238,16 +238,16 @@ io::ParticleData gatherParticles(const io::ParticleData& local, const Communicat
         std::vector<double>().swap(rows);
         rows = rowsOf(comm.gatherToRoot(bytes));
     }
-    io::ParticleData all = unpackSorted(std::move(rows), local);
+    ParticleData all = unpackSorted(std::move(rows), local);
     all.offset = 0;
     all.total = 0;
     return all;
 }
 
-io::ParticleData rankShare(const io::ParticleData& all, const Communicator& comm) {
+ParticleData rankShare(const ParticleData& all, const Communicator& comm) {
     const std::size_t n = all.size(), ranks = comm.size(), r = comm.rank();
     const std::size_t first = n * r / ranks, last = n * (r + 1) / ranks;
-    io::ParticleData out = all;
+    ParticleData out = all;
     auto slice = [&](auto& values, std::size_t columns) {
         if (values.empty())
             return;

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "comm/Communicator.hpp"
-#include "io/ParticleData.hpp"
+#include "core/ParticleData.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -19,16 +19,16 @@ namespace billow {
 //! count. The ranges balance the blocks when IDs are dense, as billow's are. Takes `local` by
 //! value: a caller that moves it in (a snapshot's staging) holds one host copy of the
 //! particles, not three.
-io::ParticleData orderById(io::ParticleData local, const Communicator& comm);
+ParticleData orderById(ParticleData local, const Communicator& comm);
 
 //! The union of every rank's `local` particles on rank 0, sorted by ID (the analysis of a
 //! snapshot needs it whole). Other ranks get an empty set with the same metadata (dimension,
 //! box, time, dataset names).
-io::ParticleData gatherParticles(const io::ParticleData& local, const Communicator& comm);
+ParticleData gatherParticles(const ParticleData& local, const Communicator& comm);
 
 //! This rank's contiguous slice of `all` (rank r of R takes [r N / R, (r + 1) N / R)): the
 //! starting share before the first migration.
-io::ParticleData rankShare(const io::ParticleData& all, const Communicator& comm);
+ParticleData rankShare(const ParticleData& all, const Communicator& comm);
 
 //! An ID that occurs more than once in the union of every rank's `ids`, if any (the same on
 //! every rank).

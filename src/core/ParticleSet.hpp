@@ -14,6 +14,7 @@
 #include "core/Types.hpp"
 
 #include <array>
+#include <cstddef>
 
 namespace billow {
 
@@ -112,7 +113,19 @@ public:
         visitOptional(*this, visit);
     }
 
+    //! Bytes every allocated field keeps (locals and ghosts, at the current capacity).
+    std::size_t bytes() const {
+        std::size_t n = bytesOf(x) + bytesOf(v) + bytesOf(m) + bytesOf(h) + bytesOf(id);
+        forEachOptionalView([&](const auto& view, Field) { n += bytesOf(view); });
+        return n;
+    }
+
 private:
+    template <class View>
+    static std::size_t bytesOf(const View& view) {
+        return view.span() * sizeof(typename View::value_type);
+    }
+
     // The kind switch shared by the const and non-const visitors.
     template <class Self, class Visit>
     static void visitOptional(Self& self, const Visit& visit) {

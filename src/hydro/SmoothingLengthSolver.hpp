@@ -4,12 +4,9 @@
 //! neighbour search widened and rebuilt whenever a root lies beyond it.
 #pragma once
 
-#include "core/BadStateError.hpp"
-#include "core/Select.hpp"
 #include "hydro/HydroDriver.hpp"
 #include "sph/SmoothingLength.hpp"
 
-#include <sstream>
 #include <string>
 
 namespace billow {
@@ -29,71 +26,30 @@ struct HIterationState {
 
 namespace Impl {
 
-//! The largest h each local's current list can evaluate: half its search radius less the
-//! distance particles moved since the list was built.
+//! Sets h_limit to the largest h each local's current list can evaluate: half its search radius
+//! less the distance particles moved since the list was built.
 template <int Dim>
-void setHLimits(const HydroDriver<Dim>& driver, const ScalarView<>& h_limit) {
-    const auto h_built = driver.listSmoothingLengths();
-    const double factor = driver.searchFactor();
-    const double margin = 2.0 * driver.displacement();
-    Kokkos::parallel_for(
-        "billow::SmoothingLength::limit", Kokkos::RangePolicy<ExecSpace>(0, h_limit.extent(0)),
-        KOKKOS_LAMBDA(const Index i) { h_limit(i) = 0.5 * (factor * h_built(i) - margin); });
-}
-
+void setHLimits(const HydroDriver<Dim>& driver, const ScalarView<>& h_limit);
 //! rows(a(k)) followed by rows(b(k)), ascending within each part.
-inline IndexView<> gatherRows(const IndexView<>& rows, const IndexView<>& a, const IndexView<>& b) {
-    const Index na = static_cast<Index>(a.extent(0)), nb = static_cast<Index>(b.extent(0));
-    IndexView<> out("billow::SmoothingLength::rows", na + nb);
-    Kokkos::parallel_for(
-        "billow::SmoothingLength::gatherRows", Kokkos::RangePolicy<ExecSpace>(0, na + nb),
-        KOKKOS_LAMBDA(const Index k) { out(k) = k < na ? rows(a(k)) : rows(b(k - na)); });
-    return out;
-}
-
+IndexView<> gatherRows(const IndexView<>& rows, const IndexView<>& a, const IndexView<>& b);
 //! Indices k of `rows` whose status is `s`.
-inline IndexView<> rowsWithStatus(const IndexView<>& rows, const IntegerView<>& status,
-                                  kernels::HStatus s) {
-    const int wanted = static_cast<int>(s);
-    return selectIndices(
-        "billow::SmoothingLength::select", static_cast<Index>(rows.extent(0)),
-        KOKKOS_LAMBDA(const Index k) { return status(rows(k)) == wanted; });
-}
-
-//! Throws for particles whose h did not converge.
+IndexView<> rowsWithStatus(const IndexView<>& rows, const IntegerView<>& status,
+                           kernels::HStatus s);
+//! Throws BadStateError for the particles `rows` whose h did not converge.
 template <int Dim>
 [[noreturn]] void failToConverge(const HydroDriver<Dim>& driver, const IndexView<>& rows,
-                                 int iterations, double neighbours) {
-    std::ostringstream msg;
-    msg << "billow: the smoothing-length iteration did not converge for "
-        << driver.globalCount(rows.extent(0)) << " particles after " << iterations
-        << " iterations (";
-    if (rows.extent(0) > 0) {
-        Index i = 0;
-        Kokkos::deep_copy(i, Kokkos::subview(rows, 0));
-        ParticleId id = 0;
-        double h = 0.0;
-        Kokkos::deep_copy(id, Kokkos::subview(driver.particles().id, i));
-        Kokkos::deep_copy(h, Kokkos::subview(driver.particles().h, i));
-        msg << "first on this rank: particle id " << id << ", h = " << h;
-    } else {
-        msg << "none on this rank";
-    }
-    msg << ", target hydro.neighbours = " << neighbours
-        << "); raise hydro.h_max_iterations or hydro.h_tolerance";
-    throw BadStateError(msg.str());
-}
+                                 int iterations, double neighbours);
 
 } // namespace Impl
 
-//! Runs the pass `make_pass(state)` over `rows` until every h has converged. `ghosts` are the
-//! fields the pass reads from ghosts. A widening rebuilds the list without reordering, so
-//! `rows` stay valid; `make_pass` is called again after it because Views may be reallocated.
-//! Every decision to iterate is taken on global counts: each rank runs the same passes.
+//! Runs the pass `make_pass(state)` over `rows` until every h has converged. A widening rebuilds
+//! the list without reordering, so `rows` stay valid; `make_pass` is called again after it because
+//! Views may be reallocated. Every decision to iterate is taken on global counts: each rank runs
+//! the same passes.
 template <int Dim, class MakePass>
 void solveSmoothingLengths(HydroDriver<Dim>& driver, const IndexView<>& rows,
-                           const MakePass& make_pass, FieldMask ghosts, int max_iterations,
-                           double neighbours, const std::string& label) {
+                           const MakePass& make_pass, int max_iterations, double neighbours,
+                           const std::string& label) {
     const Index n = driver.particles().nLocal();
     HIterationState state;
     state.h_lo = ScalarView<>("billow::SmoothingLength::hLo", n);
@@ -107,7 +63,7 @@ void solveSmoothingLengths(HydroDriver<Dim>& driver, const IndexView<>& rows,
     for (int widenings = 0; driver.globalCount(pending.extent(0)) > 0; ++widenings) {
         Impl::setHLimits(driver, state.h_limit);
         const auto pass = make_pass(state);
-        driver.pass(label, ghosts, pass, pending);
+        driver.pass(label, pass, pending);
         for (;;) {
             ++iterations;
             const auto wider =
@@ -126,14 +82,14 @@ void solveSmoothingLengths(HydroDriver<Dim>& driver, const IndexView<>& rows,
                 break;
             }
             pending = Impl::gatherRows(pending, iterating, IndexView<>());
-            driver.pass(label, FieldMask(), pass, pending);
+            driver.again(label, pass, pending);
         }
         if (driver.globalCount(pending.extent(0)) == 0)
             break;
         if (widenings > 30)
             Impl::failToConverge(driver, pending, iterations, neighbours);
         driver.rebuildNeighbors(false);
-        driver.updateGhosts(ghosts);
+        driver.updateGhosts(neighbourFields(pass));
     }
 }
 

@@ -1,30 +1,15 @@
 //! \brief Kick-drift-kick leapfrog on hierarchical power-of-two (block) time steps, with
 //! inactive particles drifted and predicted, the wake-up limiter (thesis section 2.3.5) and a
-//! global-step mode. Generic over the scheme: the scheme supplies density, force, prediction
-//! and wake-up; this class decides who is active, drifts and kicks.
+//! global-step mode. The scheme (SchemeSteps) supplies density, force, prediction and wake-up;
+//! this class decides who is active, drifts and kicks. Compiled once per dimension.
 #pragma once
 
-#include "core/BadStateError.hpp"
-#include "core/Select.hpp"
+#include "core/TimeLine.hpp"
 #include "hydro/HydroDriver.hpp"
-#include "integrate/TimeLine.hpp"
-#include "io/Params.hpp"
-
-#include <sstream>
-#include <stdexcept>
-#include <string>
-#include <type_traits>
+#include "hydro/SchemeSteps.hpp"
+#include "integrate/TimeOptions.hpp"
 
 namespace billow {
-
-namespace Impl {
-//! Scheme::exchanges_reactions if the scheme declares it, else false.
-template <class Scheme, class = void>
-struct ExchangesReactions : std::false_type {};
-template <class Scheme>
-struct ExchangesReactions<Scheme, std::void_t<decltype(Scheme::exchanges_reactions)>>
-    : std::bool_constant<Scheme::exchanges_reactions> {};
-} // namespace Impl
 
 //! Counters of the last step, for the progress line and the closing report.
 struct StepReport {
@@ -42,111 +27,19 @@ struct TimeLoopState {
     long steps = 0;              //!< steps taken
 };
 
-//! The time loop's state and step for scheme `Scheme` on `driver`'s particles.
-template <class Scheme>
+//! The time loop's state and step for a scheme on `driver`'s particles.
+template <int Dim>
 class KickDriftKick {
 public:
-    static constexpr int Dim = Scheme::dim; //!< dimension
-
     //! Binds the scheme and the particles; `time` holds the step options.
-    KickDriftKick(Scheme& scheme, HydroDriver<Dim>& driver, const io::TimeParams& time)
-        : _scheme(scheme), _driver(driver), _time(time) {}
+    KickDriftKick(SchemeSteps<Dim>& scheme, HydroDriver<Dim>& driver, const TimeOptions& time)
+        : _scheme(scheme), _driver(driver), _time(time), _reactions(scheme.exchangesReactions()) {}
 
     //! Starts a segment [t, t_next]: computes forces for everyone if this is the first one.
-    void beginSegment(double t, double t_next) {
-        _line.begin = t;
-        _line.length = t_next - t;
-        _ti_now = 0;
-        _max_ticks = maxTicks();
-        auto& p = _driver.particles();
-        const bool first = !_started;
-        if (first) {
-            _driver.rebuildNeighbors();
-            _scheme.initialise(_driver);
-            _started = true;
-        }
-        // Every particle starts a step here (all ended theirs at the previous segment's end).
-        Kokkos::deep_copy(p.integer(Field::StepBegin), 0);
-        Kokkos::deep_copy(p.integer(Field::StepEnd), 0);
-        const auto all = everyone();
-        if constexpr (exchangesReactions()) {
-            // The opening reactions need the fluxes of the state they are applied to: evaluate
-            // again after the previous segment's closing kicks.
-            _scheme.force(_driver, all, _line);
-            check(all);
-            chooseSteps(all);
-            _scheme.reactions(_driver, _line, _ti_now, false, true);
-            openKicks(all);
-            _scheme.applyOpeningReactions(_driver, _ti_now);
-            return;
-        }
-        if (first) {
-            _scheme.force(_driver, all, _line);
-            check(all);
-        }
-        chooseSteps(all);
-        openKicks(all);
-    }
-
+    void beginSegment(double t, double t_next);
     //! Advances to the next time at which some particle's step ends; returns whether the
     //! segment's end was reached (all particles synchronised there).
-    bool step() {
-        ScopedRegion region("billow::KickDriftKick::step");
-        auto& p = _driver.particles();
-        const auto step_end = p.integer(Field::StepEnd);
-        int ti_next = TimeLine::kTicks;
-        Kokkos::parallel_reduce(
-            "billow::KickDriftKick::nextTime", Kokkos::RangePolicy<ExecSpace>(0, p.nLocal()),
-            KOKKOS_LAMBDA(const Index i, int& m) { m = step_end(i) < m ? step_end(i) : m; },
-            Kokkos::Min<int>(ti_next));
-        ti_next = static_cast<int>(_driver.globalMin(ti_next)); // ints below 2^31 are exact
-        drift((ti_next - _ti_now) * _line.tick());
-        _ti_now = ti_next;
-        ++_steps;
-
-        // A rebuild reorders the locals into new Views: fetch them again afterwards.
-        _driver.refreshNeighbors();
-        const auto end_now = p.integer(Field::StepEnd);
-        const int ti_now = _ti_now;
-        const auto active = selectIndices(
-            "billow::KickDriftKick::active", p.nLocal(),
-            KOKKOS_LAMBDA(const Index i) { return end_now(i) == ti_now; });
-        _report.active = static_cast<long long>(active.extent(0));
-        _report.active_global = _driver.globalCount(active.extent(0));
-        _scheme.density(_driver, active, _line, _ti_now);
-        _scheme.thermodynamics(_driver, active);
-        _scheme.force(_driver, active, _line);
-        const bool end = _ti_now == TimeLine::kTicks;
-        if (!end)
-            chooseSteps(active);
-        if constexpr (exchangesReactions()) {
-            // The partners' side of this evaluation's pairs, for the owners' closing half and
-            // (unless the segment ends) their new opening half, computed on the fluxes' state.
-            // The closing impulses go into the kicked v and e now, so the closing kicks carry
-            // them; the opening ones follow the opening kicks.
-            _scheme.reactions(_driver, _line, _ti_now, true, !end);
-        }
-        closeKicks(active);
-        _scheme.thermodynamics(_driver, exchangesReactions() ? everyone() : active);
-        check(active);
-        if (end)
-            return true;
-        openKicks(active);
-        if constexpr (exchangesReactions())
-            _scheme.applyOpeningReactions(_driver, _ti_now);
-        _report.woken = 0;
-        if (_time.wake_up && _time.step_mode == "block") {
-            // Fetched here: the density pass may have regrown the ghost storage.
-            const auto begin_now = p.integer(Field::StepBegin);
-            const auto inactive = selectIndices(
-                "billow::KickDriftKick::inactive", p.nLocal(),
-                KOKKOS_LAMBDA(const Index i) { return begin_now(i) != ti_now; });
-            if (_driver.globalCount(inactive.extent(0)) > 0)
-                _report.woken = _driver.globalCount(
-                    _scheme.wakeUp(_driver, inactive, _line, _ti_now, _time.wake_up_factor));
-        }
-        return false;
-    }
+    bool step();
 
     //! Current simulated time.
     double time() const { return _line.time(_ti_now); }
@@ -158,177 +51,37 @@ public:
     TimeLoopState state() const { return {_line.begin, _line.length, _ti_now, _max_ticks, _steps}; }
     //! Continues from a restart file's state: the particles' fields (forces, step bins) come
     //! with them, so the first segment's set-up is not repeated.
-    void restore(const TimeLoopState& s) {
-        _line.begin = s.segment_begin;
-        _line.length = s.segment_length;
-        _ti_now = s.ti_now;
-        _max_ticks = s.max_ticks;
-        _steps = s.steps;
-        _started = true;
-    }
+    void restore(const TimeLoopState& s);
 
     // The phases below are public only because CUDA's extended lambdas may not live in
     // private member functions.
 
     //! Indices of all locals.
-    IndexView<> everyone() const {
-        return allIndices("billow::KickDriftKick::all", _driver.particles().nLocal());
-    }
-
+    IndexView<> everyone() const;
     //! The longest step: max_dt (else the whole segment), rounded down to a power of two.
-    int maxTicks() const {
-        int L = TimeLine::kTicks;
-        if (_time.max_dt > 0.0)
-            while (L > 1 && L * _line.tick() > _time.max_dt)
-                L >>= 1;
-        return L;
-    }
-
+    int maxTicks() const;
     //! x += v_kick dt for everyone; v and the thermal variable are predicted with the last
     //! derivatives, then the scheme predicts its own fields (rho, h, P ...).
-    void drift(double dt) {
-        ScopedRegion region("billow::KickDriftKick::drift");
-        auto& p = _driver.particles();
-        const auto x = p.x;
-        const auto v = p.v;
-        const auto v_kick = p.vector(Field::KickVelocity);
-        const auto a = p.vector(Field::Acceleration);
-        const auto q = p.scalar(_scheme.thermalField());
-        const auto q_dot = p.scalar(Field::ThermalRate);
-        Kokkos::parallel_for(
-            "billow::KickDriftKick::drift", Kokkos::RangePolicy<ExecSpace>(0, p.nLocal()),
-            KOKKOS_LAMBDA(const Index i) {
-                for (int d = 0; d < Dim; ++d) {
-                    x(i, d) += v_kick(i, d) * dt;
-                    v(i, d) += a(i, d) * dt;
-                }
-                q(i) += q_dot(i) * dt;
-            });
-        _scheme.predict(_driver, everyone(), dt);
-    }
-
+    void drift(double dt);
     //! End of step for `rows`: v = v_kick + a dt / 2 with the new derivatives.
-    void closeKicks(const IndexView<>& rows) {
-        auto& p = _driver.particles();
-        const auto v = p.v;
-        const auto v_kick = p.vector(Field::KickVelocity);
-        const auto a = p.vector(Field::Acceleration);
-        const auto q = p.scalar(_scheme.thermalField());
-        const auto q_kick = p.scalar(Field::KickThermal);
-        const auto q_dot = p.scalar(Field::ThermalRate);
-        const auto step_begin = p.integer(Field::StepBegin);
-        const double tick = _line.tick();
-        const int ti_now = _ti_now;
-        forEachIndex(
-            "billow::KickDriftKick::closingKick", rows, KOKKOS_LAMBDA(const Index i) {
-                const double half = 0.5 * (ti_now - step_begin(i)) * tick;
-                for (int d = 0; d < Dim; ++d)
-                    v(i, d) = v_kick(i, d) + a(i, d) * half;
-                q(i) = q_kick(i) + q_dot(i) * half;
-            });
-    }
-
+    void closeKicks(const IndexView<>& rows);
     //! New power-of-two steps for `rows` from their step limits (all the shortest one with
     //! global steps): step_end = ti_now + L; the kicks follow in openKicks.
-    void chooseSteps(const IndexView<>& rows) {
-        auto& p = _driver.particles();
-        const auto dt_limit = p.scalar(Field::TimeStepLimit);
-        const auto step_end = p.integer(Field::StepEnd);
-        const double tick = _line.tick();
-        const int ti_now = _ti_now, max_ticks = _max_ticks;
-        const Index n = static_cast<Index>(rows.extent(0));
-        int shortest = max_ticks;
-        Kokkos::parallel_reduce(
-            "billow::KickDriftKick::assignSteps", Kokkos::RangePolicy<ExecSpace>(0, n),
-            KOKKOS_LAMBDA(const Index k, int& m) {
-                const Index i = rows(k);
-                const int L = stepTicks(dt_limit(i), tick, ti_now, max_ticks);
-                step_end(i) = ti_now + L;
-                m = L < m ? L : m;
-            },
-            Kokkos::Min<int>(shortest));
-        shortest = static_cast<int>(_driver.globalMin(shortest));
-        if (shortest == 0)
-            collapse(rows);
-        if (_time.step_mode == "global")
-            forEachIndex(
-                "billow::KickDriftKick::globalStep", rows,
-                KOKKOS_LAMBDA(const Index i) { step_end(i) = ti_now + shortest; });
-        ExecSpace().fence();
-    }
-
+    void chooseSteps(const IndexView<>& rows);
     //! Start of step for `rows` (steps chosen by chooseSteps): v_kick = v + a dt / 2.
-    void openKicks(const IndexView<>& rows) {
-        auto& p = _driver.particles();
-        const auto step_begin = p.integer(Field::StepBegin);
-        const auto step_end = p.integer(Field::StepEnd);
-        const double tick = _line.tick();
-        const int ti_now = _ti_now;
-        const auto v = p.v;
-        const auto v_kick = p.vector(Field::KickVelocity);
-        const auto a = p.vector(Field::Acceleration);
-        const auto q = p.scalar(_scheme.thermalField());
-        const auto q_kick = p.scalar(Field::KickThermal);
-        const auto q_dot = p.scalar(Field::ThermalRate);
-        const auto div = p.single(Field::VelocityDivergence);
-        const auto div_previous = p.single(Field::PreviousDivergence);
-        forEachIndex(
-            "billow::KickDriftKick::openingKick", rows, KOKKOS_LAMBDA(const Index i) {
-                step_begin(i) = ti_now;
-                const double half = 0.5 * (step_end(i) - ti_now) * tick;
-                for (int d = 0; d < Dim; ++d)
-                    v_kick(i, d) = v(i, d) + a(i, d) * half;
-                q_kick(i) = q(i) + q_dot(i) * half;
-                div_previous(i) = div(i);
-            });
-        ExecSpace().fence();
-    }
-
-    //! Whether the scheme answers each flux evaluation with reactions (MFM).
-    static constexpr bool exchangesReactions() { return Impl::ExchangesReactions<Scheme>::value; }
-
+    void openKicks(const IndexView<>& rows);
     //! Throws BadStateError naming the first bad particle of `rows`, on every rank if any
     //! rank has one (so that all go on to write the failure snapshot together).
-    void check(const IndexView<>& rows) const {
-        const auto [i, field] = _scheme.firstBadState(_driver, rows);
-        if (_driver.globalCount(i < 0 ? 0 : 1) == 0)
-            return;
-        std::ostringstream msg;
-        if (i >= 0) {
-            ParticleId id = 0;
-            Kokkos::deep_copy(id, Kokkos::subview(_driver.particles().id, i));
-            msg << "billow: particle id " << id << " has a bad " << field << " (NaN, infinite "
-                << "or out of range) at step " << _steps << ", t = " << time();
-        } else {
-            msg << "billow: a particle on another rank has a bad state at step " << _steps
-                << ", t = " << time();
-        }
-        throw BadStateError(msg.str());
-    }
-
+    void check(const IndexView<>& rows) const;
     //! Throws BadStateError for a step shorter than one tick.
     // Not [[noreturn]]: nvcc cannot name extended lambdas inside noreturn member functions.
-    void collapse(const IndexView<>& rows) const {
-        const auto dt_limit = _driver.particles().scalar(Field::TimeStepLimit);
-        double dt_min = 0.0;
-        Kokkos::parallel_reduce(
-            "billow::KickDriftKick::dtMin",
-            Kokkos::RangePolicy<ExecSpace>(0, static_cast<Index>(rows.extent(0))),
-            KOKKOS_LAMBDA(const Index k, double& m) {
-                m = dt_limit(rows(k)) < m ? dt_limit(rows(k)) : m;
-            },
-            Kokkos::Min<double>(dt_min));
-        dt_min = _driver.globalMin(dt_min);
-        std::ostringstream msg;
-        msg << "billow: the time step collapsed to " << dt_min << " at t = " << time() << ", step "
-            << _steps << ": below 2^-30 of the output interval " << _line.length;
-        throw BadStateError(msg.str());
-    }
+    void collapse(const IndexView<>& rows) const;
 
 private:
-    Scheme& _scheme;
+    SchemeSteps<Dim>& _scheme;
     HydroDriver<Dim>& _driver;
-    io::TimeParams _time;
+    TimeOptions _time;
+    bool _reactions; // the scheme answers each flux evaluation with reactions (MFM)
     TimeLine _line;
     int _ti_now = 0;
     int _max_ticks = TimeLine::kTicks;

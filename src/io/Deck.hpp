@@ -1,16 +1,18 @@
 //! \brief YAML input decks: loading, command-line overrides, strict key-by-key reading.
 //!
-//! A Params struct reads its section through a SectionReader: each get() records the resolved
+//! Each section is read through a SectionReader: each get() records the resolved
 //! value (defaults included) into the deck's resolved tree, and finish() rejects keys nobody
 //! read. The resolved tree is what run.yaml and each snapshot's /Parameters store.
 #pragma once
 
-#include "io/InputError.hpp"
+#include "core/InputError.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <functional>
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace billow::io {
@@ -72,6 +74,10 @@ public:
     //! Optional key whose value must be one of `allowed`.
     std::string choice(const std::string& key, const std::string& fallback,
                        const std::vector<std::string>& allowed);
+    //! Optional key whose value is one of the names of `names`; returns its enumerator.
+    template <class E>
+    E choice(const std::string& key, E fallback,
+             std::initializer_list<std::pair<const char*, E>> names);
     //! A nested section reader (the key must map to a YAML map).
     SectionReader section(const std::string& key, bool required = false);
 
@@ -93,6 +99,23 @@ private:
     YAML::Node _node;
     std::vector<std::string> _read;
 };
+
+template <class E>
+E SectionReader::choice(const std::string& key, E fallback,
+                        std::initializer_list<std::pair<const char*, E>> names) {
+    std::vector<std::string> allowed;
+    std::string fallback_name;
+    for (const auto& [name, value] : names) {
+        allowed.emplace_back(name);
+        if (value == fallback)
+            fallback_name = name;
+    }
+    const std::string chosen = choice(key, fallback_name, allowed);
+    for (const auto& [name, value] : names)
+        if (chosen == name)
+            return value;
+    return fallback;
+}
 
 //! Type names used in messages.
 template <class T>

@@ -1,7 +1,7 @@
 //! \brief Implementation of the small HDF5 helpers.
 #include "io/Hdf5.hpp"
 
-#include "io/InputError.hpp"
+#include "core/InputError.hpp"
 
 #include <stdexcept>
 

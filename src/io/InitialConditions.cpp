@@ -2,8 +2,8 @@
 #include "io/InitialConditions.hpp"
 
 #include "comm/AgreeOnError.hpp"
+#include "core/InputError.hpp"
 #include "io/Hdf5.hpp"
-#include "io/InputError.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -5,9 +5,10 @@
 
 namespace billow::io {
 
-Progress::Progress(const std::string& mode, double t_begin, double t_end)
-    : _enabled(mode != "never"), _every_step(mode == "always"), _tty(::isatty(STDOUT_FILENO) == 1),
-      _t_begin(t_begin), _t_end(t_end), _start(std::chrono::steady_clock::now()), _last(_start) {}
+Progress::Progress(ProgressMode mode, double t_begin, double t_end)
+    : _enabled(mode != ProgressMode::Never), _every_step(mode == ProgressMode::Always),
+      _tty(::isatty(STDOUT_FILENO) == 1), _t_begin(t_begin), _t_end(t_end),
+      _start(std::chrono::steady_clock::now()), _last(_start) {}
 
 void Progress::update(long step, double t, double dt, double updates) {
     _updates += updates;

@@ -3,16 +3,21 @@
 
 #include <chrono>
 #include <cstdio>
-#include <string>
 
 namespace billow::io {
+
+//! When the progress line prints (output.progress).
+enum class ProgressMode {
+    Auto,   //!< redraws a terminal line a few times a second, or a line every 10 s to a log
+    Always, //!< a line after every step
+    Never   //!< nothing
+};
 
 //! Prints step, time, dt, percentage, ETA and particle updates per second.
 class Progress {
 public:
-    //! `mode` (output.progress): auto redraws a terminal line a few times a second or prints a
-    //! line every 10 s to a log; always prints after every step; never prints nothing.
-    Progress(const std::string& mode, double t_begin, double t_end);
+    //! A progress line for a run from t_begin to t_end.
+    Progress(ProgressMode mode, double t_begin, double t_end);
     //! Reports the state after a step that updated `updates` particles.
     void update(long step, double t, double dt, double updates);
     //! Ends the line on a terminal.

@@ -1,8 +1,8 @@
 //! \brief The restart file's deck and state, with errors that name the file and the part.
 #include "io/Restart.hpp"
 
+#include "core/InputError.hpp"
 #include "io/Hdf5.hpp"
-#include "io/InputError.hpp"
 
 #include <cstdlib>
 #include <vector>

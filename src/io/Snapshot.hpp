@@ -2,7 +2,7 @@
 #pragma once
 
 #include "comm/Communicator.hpp"
-#include "io/ParticleData.hpp"
+#include "core/ParticleData.hpp"
 
 #include <string>
 #include <utility>

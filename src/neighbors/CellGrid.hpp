@@ -87,9 +87,9 @@ struct CellGrid {
     }
 
     //! The separation dx = x_i - x_j along d, of the nearest image where d wraps:
-    //! dx - L nint(dx / L). A rounding, which compiles to one instruction without a branch
-    //! (a select's compares become branches in scalar loops: the list build's test of every
-    //! candidate ran 2 x slower with them). Along a dimension that does not wrap (L = 0,
+    //! dx - L nint(dx / L). A rounding, which compiles to one instruction without a branch,
+    //! where a select's compares would become branches in scalar loops (the list build tests
+    //! every candidate so). Along a dimension that does not wrap (L = 0,
     //! 1 / L = 0) it returns dx unchanged, to the bit but for the sign of a zero dx.
     KOKKOS_FORCEINLINE_FUNCTION double separation(double dx, int d) const {
         return dx - period[d] * math::nearbyint(dx * inv_period[d]);

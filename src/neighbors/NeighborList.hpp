@@ -22,6 +22,7 @@
 #include "core/Types.hpp"
 #include "neighbors/Bits.hpp"
 #include "neighbors/CellSort.hpp"
+#include "neighbors/ListForms.hpp"
 #include "neighbors/StencilReach.hpp"
 
 #include <cstdint>
@@ -30,19 +31,6 @@
 #include <vector>
 
 namespace billow {
-
-//! Which pairs a list holds, given a search radius R per particle.
-enum class NeighborCriterion {
-    Gather,   //!< r_ij < R_i (density-like passes: i's own support)
-    Symmetric //!< r_ij < max(R_i, R_j) (force-like passes: either support)
-};
-
-//! How a list keeps its rows (deck key hydro.neighbour_list).
-enum class NeighborStorage {
-    Indices, //!< 32-bit indices in compressed rows: the faster pair loops on CPUs
-    Bits,    //!< a bit per stencil candidate: a list of ~1/7 the bytes, slower pair loops
-    Cells    //!< no rows, candidates tested at each traversal: the least memory, slower loops
-};
 
 //! Neighbours of particles [0, n_query), in one of the forms of NeighborStorage.
 template <int Dim, class Space = ExecSpace>
@@ -224,11 +212,10 @@ struct CellCursor {
 
     //! Tests candidates of the current stencil row into batch[out, capacity); returns the new
     //! out. A chunk at a time: its tests first, in a loop without branches that the compiler
-    //! vectorises (one candidate at a time took ~7 cycles each, as long as the density pass'
-    //! pair work), then its neighbours in order, each written and counted without a branch.
-    //! The tests run in whole vectors, past the chunk's end into the next cells or the
-    //! padding, and count only the chunk's: a stencil row holds ~20 candidates, and the
-    //! remainder loops took a fifth of the cursor's time.
+    //! vectorises (a candidate tested alone costs about a pair's work), then its neighbours in
+    //! order, each written and counted without a branch. The tests run in whole vectors, past
+    //! the chunk's end into the next cells or the padding, and count only the chunk's: a
+    //! stencil row holds ~20 candidates, too few to leave to remainder loops.
     template <bool Wraps>
     KOKKOS_INLINE_FUNCTION int scan(Index* batch, int out, const int capacity) {
 #if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)

@@ -74,8 +74,8 @@ struct HasInteract<Pass, std::void_t<decltype(&Pass::interact)>> : std::true_typ
 
 //! Adds the neighbours of row i (at xi) to `acc`, `HostLanes` at a time on the host where the
 //! pass has the lane form. A function of its own: nvcc's extended lambdas may not capture a
-//! variable first inside `if constexpr`. Always inlined: GCC kept it out of line, and the
-//! accumulator behind its reference in memory, which made the density pass 2 x slower.
+//! variable first inside `if constexpr`. Always inlined: out of line (GCC's choice otherwise),
+//! the accumulator lives in memory behind its reference instead of in registers.
 template <int HostLanes, int Dim, class Pass, class Space, class XView>
 KOKKOS_FORCEINLINE_FUNCTION void
 accumulateRow(const NeighborList<Dim, Space>& list, const XView& x, const Pass& pass, const Index i,

@@ -5,11 +5,12 @@
 #include <Kokkos_Macros.hpp>
 
 // The lanes pay where the target has vector gathers (AVX2, AVX-512, SVE: j's fields are
-// scattered over memory), 1.2-1.9 x per SPH pass (docs/performance.md); without them (SSE2, the
-// x86-64 baseline) 32 lanes cost 19-31%, so there one pair at a time. A build for a GPU takes one
-// pair at a time everywhere: the value is a template argument of the traversal, which both of
-// the device compiler's passes must instantiate alike, and a device pass need not see the host's
-// instruction-set macros. Inside the traversal a device thread takes one pair at a time anyway.
+// scattered over memory); without them (SSE2, the x86-64 baseline) they cost more than they
+// save, so there one pair at a time (docs/performance-log.md has the measurements). A build for a
+// GPU takes one pair at a time everywhere: the value is a template argument of the traversal, which
+// both of the device compiler's passes must instantiate alike, and a device pass need not see the
+// host's instruction-set macros. Inside the traversal a device thread takes one pair at a time
+// anyway.
 #if !defined(BILLOW_PAIR_LANES)
 #if defined(KOKKOS_ENABLE_CUDA) || defined(KOKKOS_ENABLE_HIP) || defined(KOKKOS_ENABLE_SYCL)
 #define BILLOW_PAIR_LANES 1

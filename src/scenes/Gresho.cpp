@@ -27,7 +27,7 @@ double greshoPressure(double r, double density, double background_pressure) {
     return background_pressure + density * p;
 }
 
-io::ParticleData generateGresho(io::SectionReader& r, const io::SceneParams& scene) {
+ParticleData generateGresho(io::SectionReader& r, const SceneOptions& scene) {
     if (scene.dimension != 2)
         r.fail("generator", "a generator for scene.dimension " + std::to_string(scene.dimension) +
                                 " (gresho is a 2D scene: set scene.dimension: 2)");
@@ -40,7 +40,7 @@ io::ParticleData generateGresho(io::SectionReader& r, const io::SceneParams& sce
     if (!(P0 >= 0.0))
         r.fail("background_pressure", "a pressure >= 0 (the pressure at the centre)");
 
-    io::ParticleData p = Impl::fillBox(r, scene, spacing, rho, 0.0, {0.0, 0.0, 0.0});
+    ParticleData p = Impl::fillBox(r, scene, spacing, rho, 0.0, {0.0, 0.0, 0.0});
 
     const double xc = 0.5 * scene.box[0];
     const double yc = 0.5 * scene.box[1];

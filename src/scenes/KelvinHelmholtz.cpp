@@ -23,13 +23,13 @@ struct Layer {
 };
 
 //! k_B T / (mu m_p) in internal velocity units squared: P = rho (k_B T / mu m_p).
-double pressurePerDensity(double T, const io::UnitsParams& units) {
+double pressurePerDensity(double T, const Units& units) {
     const double v = units.velocity_in_cm_per_s;
     return cgs::boltzmann * T / (units.mean_molecular_weight * cgs::proton_mass * v * v);
 }
 
 Layer readLayer(io::SectionReader& r, const std::string& key, const Layer& fallback,
-                const io::UnitsParams& units) {
+                const Units& units) {
     io::SectionReader s = r.section(key);
     Layer layer = fallback;
     layer.density = s.get("density", fallback.density);
@@ -55,8 +55,8 @@ Layer readLayer(io::SectionReader& r, const std::string& key, const Layer& fallb
 
 } // namespace
 
-io::ParticleData generateKelvinHelmholtz(io::SectionReader& r, const io::SceneParams& scene,
-                                         const io::UnitsParams& units) {
+ParticleData generateKelvinHelmholtz(io::SectionReader& r, const SceneOptions& scene,
+                                     const Units& units) {
     const int dim = scene.dimension;
     if (dim < 2)
         r.fail("generator", "a 2D or 3D scene (scene.dimension) for kelvin_helmholtz");
@@ -88,7 +88,7 @@ io::ParticleData generateKelvinHelmholtz(io::SectionReader& r, const io::ScenePa
         seed.fail("width", "a positive width (sigma of eq. 2.4)");
     seed.finish();
 
-    io::ParticleData p;
+    ParticleData p;
     p.dimension = dim;
     p.box = scene.box;
     const double mass = light.density * std::pow(spacing, dim);

@@ -7,7 +7,7 @@
 
 namespace billow::scenes {
 
-io::ParticleData generateLattice(io::SectionReader& r, const io::SceneParams& scene) {
+ParticleData generateLattice(io::SectionReader& r, const SceneOptions& scene) {
     const int dim = scene.dimension;
     const auto [spacing, rho] = Impl::readLatticeKeys(r);
     if (r.has("pressure") && r.has("internal_energy"))
@@ -34,7 +34,7 @@ io::ParticleData generateLattice(io::SectionReader& r, const io::SceneParams& sc
     std::array<double, 3> v = {0.0, 0.0, 0.0};
     for (int d = 0; d < dim; ++d)
         v[d] = velocity[d];
-    io::ParticleData p = Impl::fillBox(r, scene, spacing, rho, u, v);
+    ParticleData p = Impl::fillBox(r, scene, spacing, rho, u, v);
     // Displacement in [-jitter, jitter) spacings per component: the counter-th draw of the
     // seed's stream, counter = 3 * index + component, so it depends on nothing but the seed.
     if (jitter > 0.0)

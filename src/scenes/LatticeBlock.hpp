@@ -2,9 +2,9 @@
 //! of cell-centred particles, and a platform-independent counter-based random stream.
 #pragma once
 
+#include "core/ParticleData.hpp"
 #include "io/Deck.hpp"
-#include "io/Params.hpp"
-#include "io/ParticleData.hpp"
+#include "scenes/SceneOptions.hpp"
 
 #include <algorithm>
 #include <array>
@@ -56,7 +56,7 @@ inline long cellsAlong(const io::SectionReader& r, const std::string& key, doubl
 //! is `origin`, one particle of mass `mass`, energy `u` and velocity `v` at each cell centre;
 //! x varies fastest. Unused dimensions take one cell of size 0 (coordinate origin, velocity 0).
 //! Ids are left for the caller (numberParticles).
-inline void appendBlock(io::ParticleData& p, const std::array<double, 3>& origin,
+inline void appendBlock(ParticleData& p, const std::array<double, 3>& origin,
                         const std::array<double, 3>& cell, const std::array<long, 3>& cells,
                         double mass, double u, const std::array<double, 3>& v) {
     const std::size_t n = static_cast<std::size_t>(cells[0] * cells[1] * cells[2]);
@@ -78,7 +78,7 @@ inline void appendBlock(io::ParticleData& p, const std::array<double, 3>& origin
 //! density ~rho: counts across the slab are rounded to tile it, the y cell absorbs the rounding
 //! so the cell volume stays mass / rho, and the y count is rounded last. Returns the realised
 //! density mass / cell volume (the caller checks it); energies and velocities are set later.
-inline double appendSlab(io::ParticleData& p, const std::vector<double>& box, int dim, double y0,
+inline double appendSlab(ParticleData& p, const std::vector<double>& box, int dim, double y0,
                          double y1, double rho, double mass) {
     const double spacing = std::pow(mass / rho, 1.0 / dim);
     std::array<long, 3> cells = {1, 1, 1};
@@ -98,7 +98,7 @@ inline double appendSlab(io::ParticleData& p, const std::vector<double>& box, in
 }
 
 //! Gives the particles the ids 1..N in their order.
-inline void numberParticles(io::ParticleData& p) {
+inline void numberParticles(ParticleData& p) {
     p.ids.resize(p.size());
     for (std::size_t k = 0; k < p.size(); ++k)
         p.ids[k] = static_cast<std::int64_t>(k + 1);
@@ -107,9 +107,8 @@ inline void numberParticles(io::ParticleData& p) {
 //! The whole box of `scene` as one lattice of `spacing` (which must divide every box length,
 //! else the `spacing` key fails), particles of density `rho`, energy `u` and velocity `v`,
 //! with ids 1..N.
-inline io::ParticleData fillBox(const io::SectionReader& r, const io::SceneParams& scene,
-                                double spacing, double rho, double u,
-                                const std::array<double, 3>& v) {
+inline ParticleData fillBox(const io::SectionReader& r, const SceneOptions& scene, double spacing,
+                            double rho, double u, const std::array<double, 3>& v) {
     const int dim = scene.dimension;
     std::array<long, 3> cells = {1, 1, 1};
     std::array<double, 3> cell = {0.0, 0.0, 0.0};
@@ -118,7 +117,7 @@ inline io::ParticleData fillBox(const io::SectionReader& r, const io::SceneParam
                               "the box length along dimension " + std::to_string(d));
         cell[d] = spacing;
     }
-    io::ParticleData p;
+    ParticleData p;
     p.dimension = dim;
     p.box = scene.box;
     appendBlock(p, {0.0, 0.0, 0.0}, cell, cells, rho * std::pow(spacing, dim), u, v);

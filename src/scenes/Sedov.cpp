@@ -7,7 +7,7 @@
 
 namespace billow::scenes {
 
-io::ParticleData generateSedov(io::SectionReader& r, const io::SceneParams& scene) {
+ParticleData generateSedov(io::SectionReader& r, const SceneOptions& scene) {
     const int dim = scene.dimension;
     const auto [spacing, rho] = Impl::readLatticeKeys(r);
     const double P = r.get("pressure", 1e-6);
@@ -20,7 +20,7 @@ io::ParticleData generateSedov(io::SectionReader& r, const io::SceneParams& scen
     if (!(R > 0.0))
         r.fail("injection_radius", "a positive radius");
 
-    io::ParticleData p =
+    ParticleData p =
         Impl::fillBox(r, scene, spacing, rho, P / ((scene.gamma - 1.0) * rho), {0.0, 0.0, 0.0});
     const double mass = p.masses[0]; // fillBox makes at least one cell
     long cells[3] = {1, 1, 1};       // fillBox checked that the spacing divides the box

@@ -18,7 +18,7 @@ struct FlowKeys {
     double pressure; //!< uniform pressure
 };
 
-FlowKeys readFlowKeys(io::SectionReader& r, const io::SceneParams& scene, double P_default) {
+FlowKeys readFlowKeys(io::SectionReader& r, const SceneOptions& scene, double P_default) {
     if (scene.dimension < 2)
         r.fail("generator", "a 2D or 3D scene (scene.dimension) for a shear flow");
     FlowKeys k{r.require<double>("spacing"), r.get("pressure", P_default)};
@@ -31,7 +31,7 @@ FlowKeys readFlowKeys(io::SectionReader& r, const io::SceneParams& scene, double
 
 //! Sets u = P / ((gamma - 1) rho(y)), m = rho(y) V and v from `profile(x, y, rho, v)`.
 template <class Profile>
-void applyProfile(io::ParticleData& p, const io::SceneParams& scene, double spacing, double P,
+void applyProfile(ParticleData& p, const SceneOptions& scene, double spacing, double P,
                   const Profile& profile) {
     const double volume = std::pow(spacing, scene.dimension);
     for (std::size_t k = 0; k < p.size(); ++k) {
@@ -46,7 +46,7 @@ void applyProfile(io::ParticleData& p, const io::SceneParams& scene, double spac
 
 } // namespace
 
-io::ParticleData generateShearRamp(io::SectionReader& r, const io::SceneParams& scene) {
+ParticleData generateShearRamp(io::SectionReader& r, const SceneOptions& scene) {
     const auto keys = readFlowKeys(r, scene, 2.5);
     const double rho = r.get("density", 1.0);
     if (!(rho > 0.0))
@@ -61,7 +61,7 @@ io::ParticleData generateShearRamp(io::SectionReader& r, const io::SceneParams& 
     const double lambda = r.get("wavelength", 0.5 * scene.box[0]);
     if (!(lambda > 0.0))
         r.fail("wavelength", "a positive wavelength");
-    io::ParticleData p = Impl::fillBox(r, scene, keys.spacing, rho, 0.0, {0.0, 0.0, 0.0});
+    ParticleData p = Impl::fillBox(r, scene, keys.spacing, rho, 0.0, {0.0, 0.0, 0.0});
     applyProfile(p, scene, keys.spacing, keys.pressure,
                  [&](double x, double y, double& rho_y, double(&v)[2]) {
                      // v_x ramps linearly from v_out to v_in over [y_int - d, y_int + d] at both
@@ -78,7 +78,7 @@ io::ParticleData generateShearRamp(io::SectionReader& r, const io::SceneParams& 
     return p;
 }
 
-io::ParticleData generateMcNally(io::SectionReader& r, const io::SceneParams& scene) {
+ParticleData generateMcNally(io::SectionReader& r, const SceneOptions& scene) {
     const auto keys = readFlowKeys(r, scene, 2.5);
     const double rho_1 = r.get("outer_density", 1.0), rho_2 = r.get("inner_density", 2.0);
     if (!(rho_1 > 0.0 && rho_2 > 0.0))
@@ -92,7 +92,7 @@ io::ParticleData generateMcNally(io::SectionReader& r, const io::SceneParams& sc
     const double lambda = r.get("wavelength", 0.5 * scene.box[0]);
     if (!(lambda > 0.0))
         r.fail("wavelength", "a positive wavelength");
-    io::ParticleData p = Impl::fillBox(r, scene, keys.spacing, 1.0, 0.0, {0.0, 0.0, 0.0});
+    ParticleData p = Impl::fillBox(r, scene, keys.spacing, 1.0, 0.0, {0.0, 0.0, 0.0});
     const double rho_m = 0.5 * (rho_1 - rho_2), U_m = 0.5 * (U_1 - U_2);
     applyProfile(p, scene, keys.spacing, keys.pressure,
                  [&](double x, double y, double& rho, double(&v)[2]) {
@@ -115,7 +115,7 @@ io::ParticleData generateMcNally(io::SectionReader& r, const io::SceneParams& sc
     return p;
 }
 
-io::ParticleData generateShearWave(io::SectionReader& r, const io::SceneParams& scene) {
+ParticleData generateShearWave(io::SectionReader& r, const SceneOptions& scene) {
     const auto keys = readFlowKeys(r, scene, 1.0);
     const double rho = r.get("density", 1.0);
     if (!(rho > 0.0))
@@ -125,7 +125,7 @@ io::ParticleData generateShearWave(io::SectionReader& r, const io::SceneParams& 
     if (mode < 1)
         r.fail("mode", "a whole number of wavelengths along y (>= 1)");
     const double k = 2.0 * kPi * mode / scene.box[1];
-    io::ParticleData p = Impl::fillBox(r, scene, keys.spacing, rho, 0.0, {0.0, 0.0, 0.0});
+    ParticleData p = Impl::fillBox(r, scene, keys.spacing, rho, 0.0, {0.0, 0.0, 0.0});
     applyProfile(p, scene, keys.spacing, keys.pressure,
                  [&](double, double y, double& rho_y, double(&v)[2]) {
                      rho_y = rho;

@@ -37,7 +37,7 @@ State readState(io::SectionReader& r, const std::string& key, const State& fallb
 
 } // namespace
 
-io::ParticleData generateShockTube(io::SectionReader& r, const io::SceneParams& scene) {
+ParticleData generateShockTube(io::SectionReader& r, const SceneOptions& scene) {
     const int dim = scene.dimension;
     const double Lx = scene.box[0];
     const double spacing = r.require<double>("spacing");
@@ -89,7 +89,7 @@ io::ParticleData generateShockTube(io::SectionReader& r, const io::SceneParams& 
     // Exact up to round-off: keep the requested density (and so the exact u).
     const double rho_R_used = mismatch > 1e-9 ? rho_R : right.density;
 
-    io::ParticleData p;
+    ParticleData p;
     p.dimension = dim;
     p.box = scene.box;
     const double gm1 = scene.gamma - 1.0;

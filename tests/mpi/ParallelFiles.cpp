@@ -3,8 +3,8 @@
 //! gives each rank its share of the rows; rows fetched by ID come from whichever rank read
 //! them; a duplicate ID or a bad value on one rank fails every rank.
 #include "comm/GatherParticles.hpp"
+#include "core/InputError.hpp"
 #include "io/InitialConditions.hpp"
-#include "io/InputError.hpp"
 #include "io/Restart.hpp"
 #include "io/Snapshot.hpp"
 
@@ -31,8 +31,8 @@ double valueOf(std::int64_t id, int column) {
 
 // The particles that rank r of R holds: every R-th of a scrambled order, in reverse, so that
 // no rank holds a contiguous ID range.
-io::ParticleData scattered(const Communicator& comm, std::size_t count = kParticles) {
-    io::ParticleData p;
+ParticleData scattered(const Communicator& comm, std::size_t count = kParticles) {
+    ParticleData p;
     p.dimension = 3;
     p.box = {1.0, 1.0, 1.0};
     p.time = 0.25;
@@ -58,7 +58,7 @@ io::ParticleData scattered(const Communicator& comm, std::size_t count = kPartic
 // Whether row k of `p` holds the values of particle `id`. The tests count wrong rows instead
 // of stopping at the first: a rank leaving a test early would leave the others waiting in
 // the next collective call.
-bool holds(const io::ParticleData& p, std::size_t k, std::int64_t id) {
+bool holds(const ParticleData& p, std::size_t k, std::int64_t id) {
     bool ok = p.ids[k] == id;
     for (int d = 0; d < 3; ++d) {
         ok = ok && p.coordinates[3 * k + d] == valueOf(id, d) / 3.0;
@@ -73,7 +73,7 @@ bool holds(const io::ParticleData& p, std::size_t k, std::int64_t id) {
 }
 
 // Rows of `p` that do not hold particle first_row + k of the whole ID order.
-std::size_t wrongRows(const io::ParticleData& p, std::size_t first_row) {
+std::size_t wrongRows(const ParticleData& p, std::size_t first_row) {
     std::size_t wrong = 0;
     for (std::size_t k = 0; k < p.size(); ++k)
         wrong += holds(p, k, idOf(first_row + k)) ? 0 : 1;
@@ -118,7 +118,7 @@ void writeScattered(const std::string& path, std::size_t count = kParticles) {
 
 TEST(ParallelFiles, OrderByIdGivesEachRankAContiguousSortedBlock) {
     const Communicator& comm = Communicator::world();
-    const io::ParticleData block = orderById(scattered(comm), comm);
+    const ParticleData block = orderById(scattered(comm), comm);
     EXPECT_EQ(block.total, kParticles);
     EXPECT_EQ(comm.sum(static_cast<long long>(block.size())), static_cast<long long>(kParticles));
     // The blocks, in rank order, are rows [offset, offset + size) of the whole ID order.
@@ -133,7 +133,7 @@ TEST(ParallelFiles, CollectiveSnapshotHoldsEveryParticleOnceInIdOrder) {
     for (const auto& entry : std::filesystem::directory_iterator("."))
         EXPECT_EQ(entry.path().filename().string().find(path + ".tmp"), std::string::npos);
     onRootThenWait([&] {
-        const io::ParticleData all = io::readSnapshot(path, 3, {"Density"});
+        const ParticleData all = io::readSnapshot(path, 3, {"Density"});
         EXPECT_EQ(all.size(), kParticles);
         EXPECT_EQ(all.time, 0.25);
         EXPECT_EQ(wrongRows(all, 0), 0u);
@@ -145,7 +145,7 @@ TEST(ParallelFiles, ParallelReadGivesEachRankItsShareOfTheRows) {
     const Communicator& comm = Communicator::world();
     const std::string path = fileName("share");
     writeScattered(path);
-    const io::ParticleData share = io::readSnapshot(path, 3, {"Density"}, comm);
+    const ParticleData share = io::readSnapshot(path, 3, {"Density"}, comm);
     const std::size_t r = comm.rank(), R = comm.size();
     EXPECT_EQ(share.offset, kParticles * r / R);
     EXPECT_EQ(share.size(), kParticles * (r + 1) / R - kParticles * r / R);
@@ -157,9 +157,9 @@ TEST(ParallelFiles, FetchByIdAnswersFromTheRankThatReadTheRow) {
     const Communicator& comm = Communicator::world();
     const std::string path = fileName("fetch");
     writeScattered(path);
-    const io::ParticleData share = io::readSnapshot(path, 3, {}, comm);
+    const ParticleData share = io::readSnapshot(path, 3, {}, comm);
     // Ask for the particles this rank holds in the scattered layout: most were read elsewhere.
-    const io::ParticleData mine = scattered(comm);
+    const ParticleData mine = scattered(comm);
     const std::vector<double> x = fetchById(mine.ids, share.ids, share.coordinates, 3, comm);
     std::size_t wrong = x.size() == 3 * mine.size() ? 0 : 1;
     for (std::size_t k = 0; k < mine.size() && wrong == 0; ++k)
@@ -178,12 +178,12 @@ TEST(ParallelFiles, RanksWithoutParticlesJoinWritesReadsAndFetches) {
     const std::size_t few = 3;
     const std::string path = fileName("few");
     writeScattered(path, few);
-    const io::ParticleData share = io::readSnapshot(path, 3, {"Density"}, comm);
+    const ParticleData share = io::readSnapshot(path, 3, {"Density"}, comm);
     EXPECT_EQ(share.globalSize(), few);
     EXPECT_EQ(share.size(),
               few * (comm.rank() + 1) / comm.size() - few * comm.rank() / comm.size());
     EXPECT_EQ(wrongRows(share, share.offset), 0u);
-    const io::ParticleData mine = scattered(comm, few);
+    const ParticleData mine = scattered(comm, few);
     const std::vector<double> m = fetchById(mine.ids, share.ids, share.masses, 1, comm);
     std::size_t wrong = m.size() == mine.size() ? 0 : 1;
     for (std::size_t k = 0; k < mine.size() && wrong == 0; ++k)
@@ -194,7 +194,7 @@ TEST(ParallelFiles, RanksWithoutParticlesJoinWritesReadsAndFetches) {
 
 TEST(ParallelFiles, DuplicateIdOnAnotherRankIsFoundOnEveryRank) {
     const Communicator& comm = Communicator::world();
-    io::ParticleData p = scattered(comm);
+    ParticleData p = scattered(comm);
     EXPECT_FALSE(duplicateId(p.ids, comm).has_value());
     // Rank 0 takes an ID the last rank holds (its own last ID on one rank).
     const auto last_first = comm.allGather(p.ids.empty() ? -1 : p.ids.front());
@@ -208,7 +208,7 @@ TEST(ParallelFiles, BadValueInOneShareFailsEveryRankWithTheMessageOnRankZero) {
     const Communicator& comm = Communicator::world();
     const std::string path = fileName("bad");
     onRootThenWait([&] {
-        io::ParticleData all = orderById(scattered(Communicator::self()), Communicator::self());
+        ParticleData all = orderById(scattered(Communicator::self()), Communicator::self());
         all.masses[kParticles - 1] = std::nan(""); // the file's last row: the last rank's share
         io::writeSnapshot(path, all, {});
     });

@@ -1,9 +1,10 @@
 //! \brief A NaN in the particle state stops the run with a message naming the particle id, the
 //! field, the step and the time, and leaves a diagnostic snapshot; never a silent NaN.
-#include "app/Registry.hpp"
-#include "integrate/KickDriftKick.hpp"
+#include "app/RunOptions.hpp"
+#include "app/Simulation.hpp"
+#include "core/BadStateError.hpp"
+#include "hydro/SchemeRegistry.hpp"
 #include "io/Deck.hpp"
-#include "io/Params.hpp"
 
 #include <gtest/gtest.h>
 
@@ -27,9 +28,9 @@ TEST(BadState, NanStopsTheRunNamingParticleFieldStepAndTime) {
                                          "output: {directory: '" +
                                              dir + "', progress: never}\n",
                                          "<bad state deck>");
-    const io::RunConfig config = io::RunConfig::read(deck);
+    const RunOptions config = readRunOptions(deck);
     // 64 particles of a uniform gas; particle id 17 carries a NaN velocity.
-    io::ParticleData ics;
+    ParticleData ics;
     ics.dimension = 1;
     ics.box = {1.0};
     const int n = 64;
@@ -40,12 +41,10 @@ TEST(BadState, NanStopsTheRunNamingParticleFieldStepAndTime) {
         ics.internal_energy.push_back(1.0);
         ics.ids.push_back(k + 1);
     }
-    std::unique_ptr<SimulationBase> sim;
-    for (const auto& entry : compiledSimulations())
-        if (std::string(entry.scheme) == "sph" && std::string(entry.kernel) == "cubic_spline" &&
-            entry.dimension == 1)
-            sim = entry.make(config, deck, ics);
-    ASSERT_TRUE(sim) << "this build lacks SPH with the cubic spline in 1D";
+    const RegistryEntry* entry = findScheme(variantOf(config), "cubic_spline", 1);
+    ASSERT_TRUE(entry) << "this build lacks SPH with the cubic spline in 1D";
+    auto sim = std::make_unique<Simulation>(
+        config, deck, makeStepper(entry->make(schemeParamsOf(config)), config, ics, deck.name()));
     try {
         sim->run();
         FAIL() << "a NaN velocity must stop the run";

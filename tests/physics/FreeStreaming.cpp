@@ -3,7 +3,10 @@
 //! length the h iteration chose, that h must give the target neighbour number, and both must
 //! stay so at all times, since a uniform translation changes no distance. Exercises drift,
 //! wrap, halo, cell sort, neighbour list, the h solver and the density pass together.
+#include "analysis/Totals.hpp"
 #include "hydro/sph/SphScheme.hpp"
+#include "integrate/Drift.hpp"
+#include "io/HostTransfer.hpp"
 #include "smoothing/KernelList.hpp"
 
 #include <gtest/gtest.h>
@@ -40,7 +43,7 @@ template <class Kernel>
 void checkFreeStreaming(int cells, double n_ngb) {
     constexpr int Dim = Kernel::dim;
     const double a = 0.25, rho0 = 2.0;
-    io::ParticleData ics;
+    ParticleData ics;
     ics.dimension = Dim;
     ics.box.assign(Dim, cells * a);
     std::size_t n = 1;
@@ -60,19 +63,19 @@ void checkFreeStreaming(int cells, double n_ngb) {
     }
     // Start 20% off the answer so that the h iteration has work to do.
     const double h0 = 1.2 * Kernel::hForNeighbours(n_ngb, 1.0 / std::pow(a, Dim));
-    io::RunConfig config;
-    config.scene.gamma = 5.0 / 3.0;
-    config.hydro.neighbours = n_ngb;
-    config.hydro.h_tolerance = 1e-8;
-    config.hydro.formulation = "energy";
+    kernels::SphParams params;
+    params.eos.gamma = 5.0 / 3.0;
+    params.neighbours = n_ngb;
+    params.h_tolerance = 1e-8;
+    params.formulation = kernels::Formulation::Energy;
     using Scheme = SphScheme<Kernel, false>;
-    Scheme scheme(config);
+    Scheme scheme(params);
     Box<Dim> box;
     for (int d = 0; d < Dim; ++d)
         box.length[d] = ics.box[d];
-    HydroDriver<Dim> driver(box,
-                            particlesFromHost<Dim>(ics, scheme.fields(), scheme.ghostFields(), h0),
-                            0.1, Scheme::criterion);
+    HydroDriver<Dim> driver(
+        box, io::particlesFromHost<Dim>(ics, scheme.fields(), scheme.ghostFields(), h0), 0.1,
+        Scheme::criterion);
     driver.rebuildNeighbors();
     scheme.initialise(driver);
     const double h =
@@ -85,7 +88,8 @@ void checkFreeStreaming(int cells, double n_ngb) {
     const IndexView<> all = allIndices("test::all", driver.particles().nLocal());
     for (int step = 0; step <= 5; ++step) {
         if (step > 0) {
-            driver.drift(0.7 * a); // not a lattice vector: positions leave the lattice sites
+            drift(driver.particles(),
+                  0.7 * a); // not a lattice vector: positions leave the lattice sites
             driver.rebuildNeighbors(false);
             scheme.density(driver, all, TimeLine{}, 0);
             scheme.thermodynamics(driver, all);
@@ -105,7 +109,7 @@ void checkFreeStreaming(int cells, double n_ngb) {
             ASSERT_NEAR(P(i), 2.0 / 3.0 * rho(i) * 1.5, rho_tol * expected); // P in float too
         }
     }
-    const auto totals = driver.totals();
+    const auto totals = analysis::totals(driver.particles(), driver.comm());
     EXPECT_NEAR(totals.mass, rho0 * box.volume(), 1e-12 * rho0 * box.volume());
 }
 

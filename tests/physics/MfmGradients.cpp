@@ -5,6 +5,7 @@
 //! included, since least squares needs no symmetric neighbourhood); the limiters must leave those
 //! gradients alone; and the flux pass' rates must sum to zero (pairwise antisymmetric fluxes).
 #include "hydro/mfm/MfmScheme.hpp"
+#include "io/HostTransfer.hpp"
 #include "smoothing/KernelList.hpp"
 
 #include <gtest/gtest.h>
@@ -18,8 +19,8 @@ namespace {
 using namespace billow;
 
 template <int Dim>
-io::ParticleData jitteredLattice(int cells, double jitter, unsigned seed) {
-    io::ParticleData ics;
+ParticleData jitteredLattice(int cells, double jitter, unsigned seed) {
+    ParticleData ics;
     ics.dimension = Dim;
     ics.box.assign(Dim, 1.0);
     const double a = 1.0 / cells;
@@ -46,20 +47,21 @@ template <class Kernel>
 void checkLinearFields(int cells, double n_ngb, const std::string& limiter) {
     constexpr int Dim = Kernel::dim;
     const auto ics = jitteredLattice<Dim>(cells, 0.3, 17);
-    io::RunConfig config;
-    config.scene.gamma = 5.0 / 3.0;
-    config.hydro.neighbours = n_ngb;
-    config.mfm.limiter = limiter;
+    kernels::MfmParams params;
+    params.eos.gamma = 5.0 / 3.0;
+    params.neighbours = n_ngb;
+    params.mfm.limiter =
+        limiter == "gizmo" ? kernels::SlopeLimiter::Gizmo : kernels::SlopeLimiter::Springel;
     using Scheme = MfmScheme<Kernel, kernels::riemann::HllcSolver>;
-    Scheme scheme(config);
+    Scheme scheme(params);
     Box<Dim> box;
     box.periodic = false;
     for (int d = 0; d < Dim; ++d)
         box.length[d] = 1.0;
     const double h0 = Kernel::hForNeighbours(n_ngb, std::pow(cells, Dim));
-    HydroDriver<Dim> driver(box,
-                            particlesFromHost<Dim>(ics, scheme.fields(), scheme.ghostFields(), h0),
-                            0.1, Scheme::criterion);
+    HydroDriver<Dim> driver(
+        box, io::particlesFromHost<Dim>(ics, scheme.fields(), scheme.ghostFields(), h0), 0.1,
+        Scheme::criterion);
     driver.rebuildNeighbors();
     scheme.initialise(driver);
 
@@ -123,7 +125,7 @@ void checkLinearFields(int cells, double n_ngb, const std::string& limiter) {
         }
         energy += m(i) * e_dot(i) * w + impulse_E(i);
         energy_scale += std::abs(m(i) * e_dot(i) * w);
-        if (!(condition(i) <= config.mfm.condition_danger))
+        if (!(condition(i) <= params.mfm.condition_danger))
             continue;
         ++checked;
         // Exact up to round-off, amplified by E_i's condition number. B_i, the gradients and P

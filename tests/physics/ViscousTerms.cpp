@@ -3,8 +3,10 @@
 //! the viscous acceleration of a shear wave v_x = A sin(k y) is nu d^2 v_x / dy^2 = -nu k^2 v_x
 //! (to the kernel's smoothing error, (k H)^2 ~ 0.3 here), and with a random velocity field the
 //! pair terms conserve momentum and energy to round-off.
+#include "app/RunOptions.hpp"
 #include "hydro/mfm/MfmScheme.hpp"
 #include "hydro/sph/SphScheme.hpp"
+#include "io/HostTransfer.hpp"
 #include "smoothing/KernelList.hpp"
 
 #include <gtest/gtest.h>
@@ -24,8 +26,8 @@ constexpr double kEta = 0.01, kRho = 1.0, kP = 1.0, kAmplitude = 0.01;
 
 // A cells^2 lattice in the periodic unit square with rho = 1, P = 1 (gamma 5/3), jittered by
 // `jitter` spacings; velocities v_x = A sin(2 pi y) plus `random` times a seeded random field.
-io::ParticleData shearLattice(int cells, double jitter, double random) {
-    io::ParticleData ics;
+ParticleData shearLattice(int cells, double jitter, double random) {
+    ParticleData ics;
     ics.dimension = 2;
     ics.box = {1.0, 1.0};
     const double a = 1.0 / cells;
@@ -45,16 +47,16 @@ io::ParticleData shearLattice(int cells, double jitter, double random) {
     return ics;
 }
 
-io::RunConfig viscousConfig(double neighbours, double eta) {
-    io::RunConfig c;
+RunOptions viscousConfig(double neighbours, double eta) {
+    RunOptions c;
     c.scene.dimension = 2;
     c.scene.gamma = 5.0 / 3.0;
     c.hydro.neighbours = neighbours;
-    c.hydro.formulation = "energy"; // du/dt holds the whole energy exchange
-    c.viscosity.mode = "constant";
+    c.hydro.formulation = kernels::Formulation::Energy; // du/dt holds the whole energy exchange
+    c.viscosity.mode = kernels::ViscositySwitch::Constant;
     c.viscosity.alpha = 0.0;
-    c.conductivity.mode = "off";
-    c.physical_viscosity.mode = "constant";
+    c.conductivity.mode = kernels::ConductivityMode::Off;
+    c.physical_viscosity.mode = kernels::PhysicalViscosityMode::Constant;
     c.physical_viscosity.shear_viscosity = eta;
     return c;
 }
@@ -65,16 +67,16 @@ struct Rates {
 };
 
 template <class Scheme>
-Rates evaluate(const io::ParticleData& ics, const io::RunConfig& config) {
+Rates evaluate(const ParticleData& ics, const RunOptions& config) {
     constexpr int Dim = 2;
-    Scheme scheme(config);
+    Scheme scheme(std::get<typename Scheme::Params>(schemeParamsOf(config)));
     Box<Dim> box;
     box.length[0] = box.length[1] = 1.0;
     box.periodic = true;
     const double h0 = Scheme::KernelType::hForNeighbours(config.hydro.neighbours, ics.size());
-    HydroDriver<Dim> driver(box,
-                            particlesFromHost<Dim>(ics, scheme.fields(), scheme.ghostFields(), h0),
-                            0.1, Scheme::criterion);
+    HydroDriver<Dim> driver(
+        box, io::particlesFromHost<Dim>(ics, scheme.fields(), scheme.ghostFields(), h0), 0.1,
+        Scheme::criterion);
     driver.rebuildNeighbors();
     scheme.initialise(driver);
     auto& p = driver.particles();

@@ -122,7 +122,7 @@ SceneRun runScene(const std::string& deck_file, const std::vector<std::string>& 
         deck.applyOverride(o);
     PreparedRun prepared = prepareRun(deck);
     const auto start = std::chrono::steady_clock::now();
-    prepared.sim->run();
+    prepared.run();
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     run.diagnostics = readCsv(run.directory + "/diagnostics.csv");
     std::string last;

@@ -1,5 +1,5 @@
 //! \brief Deck reading: defaults, overrides, and errors that name file, line, key and expectation.
-#include "io/Params.hpp"
+#include "app/RunOptions.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,6 @@ namespace {
 
 using namespace billow;
 using billow::io::Deck;
-using billow::io::RunConfig;
 
 constexpr const char* kGood = R"(scene:
   dimension: 2
@@ -25,7 +24,7 @@ std::string errorOf(const std::string& text, const std::vector<std::string>& ove
         Deck deck = Deck::fromString(text, "test.yaml");
         for (const auto& o : overrides)
             deck.applyOverride(o);
-        RunConfig::read(deck);
+        readRunOptions(deck);
     } catch (const InputError& e) {
         return e.what();
     }
@@ -34,13 +33,13 @@ std::string errorOf(const std::string& text, const std::vector<std::string>& ove
 
 TEST(Deck, ReadsValuesAndDefaults) {
     Deck deck = Deck::fromString(kGood, "test.yaml");
-    const auto c = RunConfig::read(deck);
+    const auto c = readRunOptions(deck);
     EXPECT_EQ(c.scene.dimension, 2);
     EXPECT_EQ(c.scene.box, (std::vector<double>{4.0, 2.0}));
     EXPECT_EQ(c.hydro.kernel, "cubic_spline");
     EXPECT_EQ(c.hydro.neighbours, 32.0);
-    EXPECT_DOUBLE_EQ(c.time.courant, 0.15); // default
-    EXPECT_EQ(c.output.directory, "out");   // default
+    EXPECT_DOUBLE_EQ(c.time.steps.courant, 0.15); // default
+    EXPECT_EQ(c.output.directory, "out");         // default
     // Defaults are recorded in the resolved deck too.
     EXPECT_EQ(deck.resolved()["time"]["courant"].as<double>(), 0.15);
     EXPECT_EQ(deck.resolved()["hydro"]["kernel"].as<std::string>(), "cubic_spline");
@@ -50,9 +49,24 @@ TEST(Deck, OverridesReplaceAndAddKeys) {
     Deck deck = Deck::fromString(kGood, "test.yaml");
     deck.applyOverride("hydro.neighbours=64");
     deck.applyOverride("output.directory=elsewhere");
-    const auto c = RunConfig::read(deck);
+    const auto c = readRunOptions(deck);
     EXPECT_EQ(c.hydro.neighbours, 64.0);
     EXPECT_EQ(c.output.directory, "elsewhere");
+}
+
+TEST(Deck, ChoicesReadAsEnumeratorsAndRecordTheirNames) {
+    Deck deck = Deck::fromString(kGood, "test.yaml");
+    deck.applyOverride("hydro.neighbour_list=cells");
+    deck.applyOverride("viscosity.mode=constant");
+    const auto c = readRunOptions(deck);
+    EXPECT_EQ(c.hydro.neighbour_list, NeighborStorage::Cells);
+    EXPECT_EQ(c.viscosity.mode, kernels::ViscositySwitch::Constant);
+    EXPECT_EQ(c.time.step_mode, StepMode::Block); // default
+    EXPECT_EQ(deck.resolved()["hydro"]["neighbour_list"].as<std::string>(), "cells");
+    EXPECT_EQ(deck.resolved()["time"]["step_mode"].as<std::string>(), "block");
+    EXPECT_NE(errorOf(kGood, {"time.step_mode=lazy"}).find("one of block | global, got 'lazy'"),
+              std::string::npos)
+        << errorOf(kGood, {"time.step_mode=lazy"});
 }
 
 TEST(Deck, UnknownKeyNamesFileLineAndKey) {

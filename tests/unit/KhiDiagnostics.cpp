@@ -20,8 +20,8 @@ using namespace billow::analysis;
 
 // A 2D lattice of nx x ny particles in a box L x L (cell centres), unit masses and h, rho 1,
 // u 1, P 2/3, at rest; tests then set the fields they need.
-io::ParticleData lattice(int nx, int ny, double L) {
-    io::ParticleData p;
+ParticleData lattice(int nx, int ny, double L) {
+    ParticleData p;
     p.dimension = 2;
     p.box = {L, L};
     for (int j = 0; j < ny; ++j)
@@ -39,12 +39,12 @@ io::ParticleData lattice(int nx, int ny, double L) {
     return p;
 }
 
-double& density(io::ParticleData& p, std::size_t k) {
+double& density(ParticleData& p, std::size_t k) {
     return p.extra[0].data[k];
 }
 
-io::AnalysisParams params() {
-    io::AnalysisParams a;
+KhiOptions params() {
+    KhiOptions a;
     a.interface = 25.0; // box 100: the inner layer is 25 < y < 75
     a.wavelength = 50.0;
     return a;

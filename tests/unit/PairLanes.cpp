@@ -487,7 +487,8 @@ fluxPass() {
     kernels::MfmFluxPass<Cubic, kernels::riemann::HllcSolver, Kokkos::HostSpace, false, Pairwise>
         pass;
     auto& f = pass.face;
-    f.params.gizmo_limiter = Pairwise;
+    f.params.mfm.limiter =
+        Pairwise ? kernels::SlopeLimiter::Gizmo : kernels::SlopeLimiter::Springel;
     f.m = filled("m", 1.0, 1.3, 0.7);
     f.h = filled("h", 0.5, 0.4, 0.7);
     f.rho = filled<float>("rho", 1.0, 1.1, 0.9);

@@ -14,13 +14,17 @@ namespace {
 
 using namespace billow;
 
-io::RunConfig braginskiiConfig(double fraction, double temperature) {
-    io::RunConfig c;
-    c.scene.gamma = 5.0 / 3.0;
-    c.physical_viscosity.mode = "braginskii";
-    c.physical_viscosity.shear_fraction = fraction;
-    c.physical_viscosity.temperature = temperature;
-    return c;
+kernels::PhysicalViscosityOptions braginskii(double fraction, double temperature) {
+    kernels::PhysicalViscosityOptions o;
+    o.mode = kernels::PhysicalViscosityMode::Braginskii;
+    o.shear_fraction = fraction;
+    o.temperature = temperature;
+    return o;
+}
+
+// The coefficients in the deck's default units (thesis table 2.1) for gamma = 5/3.
+kernels::PhysicalViscosity coefficientsOf(const kernels::PhysicalViscosityOptions& options) {
+    return physicalViscosityOf(options, Units{}, 5.0 / 3.0);
 }
 
 // Table 4.1 quotes three or four significant digits; 0.1% covers that rounding and the
@@ -37,7 +41,7 @@ TEST(PhysicalViscosity, ReproducesThesisTable41) {
                 {2e-3, 2.759e-6, 58.761},
                 {1e-2, 1.379e-5, 293.804}};
     for (const auto& row : rows) {
-        const auto v = physicalViscosityOf(braginskiiConfig(row.fraction, 3e7));
+        const auto v = coefficientsOf(braginskii(row.fraction, 3e7));
         const double eta = v.shear(123.0); // fixed T: u does not matter
         EXPECT_NEAR(eta / row.eta, 1.0, 1e-3) << "fraction " << row.fraction;
         EXPECT_NEAR(eta / rho_mean / row.nu, 1.0, 1e-3) << "fraction " << row.fraction;
@@ -46,8 +50,7 @@ TEST(PhysicalViscosity, ReproducesThesisTable41) {
 }
 
 TEST(PhysicalViscosity, TemperatureFromParticlesScalesAsT52) {
-    auto config = braginskiiConfig(1.0, 0.0);
-    const auto v = physicalViscosityOf(config);
+    const auto v = coefficientsOf(braginskii(1.0, 0.0));
     // u at 1e7 K: k T / ((gamma - 1) mu m_p) in (km/s)^2.
     const Units units;
     const double u = 1e7 / units.temperaturePerEnergy(5.0 / 3.0);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 namespace {
 
@@ -18,13 +19,18 @@ struct Case {
 template <class T>
 class SmoothingKernelTest : public ::testing::Test {};
 
-using AllCases =
-    ::testing::Types<Case<CubicSplineDef, 1>, Case<CubicSplineDef, 2>, Case<CubicSplineDef, 3>,
-                     Case<QuinticSplineDef, 1>, Case<QuinticSplineDef, 2>,
-                     Case<QuinticSplineDef, 3>, Case<WendlandC2Def, 1>, Case<WendlandC2Def, 2>,
-                     Case<WendlandC2Def, 3>, Case<WendlandC4Def, 1>, Case<WendlandC4Def, 2>,
-                     Case<WendlandC4Def, 3>, Case<WendlandC6Def, 1>, Case<WendlandC6Def, 2>,
-                     Case<WendlandC6Def, 3>>;
+// Every kernel of the kernel list (AllKernelDefs) in 1, 2 and 3 dimensions: a kernel added to
+// the list is tested here without another edit.
+template <class... Defs>
+auto casesOf(KernelDefList<Defs...>)
+    -> decltype(std::tuple_cat(std::tuple<Case<Defs, 1>, Case<Defs, 2>, Case<Defs, 3>>()...));
+template <class Tuple>
+struct TypesOf;
+template <class... Cases>
+struct TypesOf<std::tuple<Cases...>> {
+    using type = ::testing::Types<Cases...>;
+};
+using AllCases = TypesOf<decltype(casesOf(AllKernelDefs{}))>::type;
 TYPED_TEST_SUITE(SmoothingKernelTest, AllCases);
 
 // Surface measure of the sphere of radius r in D dimensions: the radial integration weight.

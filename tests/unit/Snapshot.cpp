@@ -1,7 +1,7 @@
 //! \brief Snapshot write / IC read round trip, IC validation errors and atomic writes.
 #include "io/Snapshot.hpp"
+#include "core/InputError.hpp"
 #include "io/InitialConditions.hpp"
-#include "io/InputError.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -16,8 +16,8 @@ namespace {
 using namespace billow;
 namespace fs = std::filesystem;
 
-io::ParticleData sample(int dim, std::size_t n) {
-    io::ParticleData p;
+ParticleData sample(int dim, std::size_t n) {
+    ParticleData p;
     p.dimension = dim;
     p.box.assign(dim, 2.0);
     p.box[0] = 3.0;

@@ -2,23 +2,24 @@
 //! and 2.4) as passes on the generic driver: the volume pass inside the h iteration, then the
 //! gradient, limiter and flux passes. Particles carry fixed masses, momentum and the specific
 //! total energy e = u + v^2 / 2, so the pairwise fluxes conserve both. docs/schemes/mfm.md
-//! maps each equation to its code.
+//! maps each equation to its code; docs/schemes/contract.md says what each member is for and
+//! when the driver calls it.
 #pragma once
 
+#include "core/Select.hpp"
+#include "core/TimeLine.hpp"
 #include "hydro/BadParticle.hpp"
 #include "hydro/HydroDriver.hpp"
-#include "hydro/PhysicalViscosityModel.hpp"
+#include "hydro/SchemeVariant.hpp"
 #include "hydro/SharedSteps.hpp"
 #include "hydro/SmoothingLengthSolver.hpp"
-#include "integrate/TimeLine.hpp"
-#include "io/Params.hpp"
+#include "hydro/mfm/MfmSteps.hpp"
 #include "mfm/Flux.hpp"
 #include "mfm/Gradients.hpp"
 #include "mfm/Reaction.hpp"
 #include "mfm/SlopeLimiters.hpp"
 #include "riemann/Solvers.hpp"
 
-#include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -33,35 +34,35 @@ class MfmScheme {
 public:
     using KernelType = Kernel;              //!< smoothing kernel
     static constexpr int dim = Kernel::dim; //!< spatial dimension
-    //! Registry key: the default solver is plain "mfm".
-    static constexpr const char* name = std::is_same_v<Riemann, kernels::riemann::HllcSolver>
-                                            ? (Viscosity ? "mfm+viscosity" : "mfm")
-                                            : (Viscosity ? "mfm+exact+viscosity" : "mfm+exact");
+    //! The compiled variant: MFM with its Riemann solver and physical viscosity as compiled.
+    static constexpr SchemeVariant variant{SchemeKind::Mfm, false,
+                                           std::is_same_v<Riemann, kernels::riemann::ExactSolver>
+                                               ? kernels::RiemannSolverKind::Exact
+                                               : kernels::RiemannSolverKind::Hllc,
+                                           Viscosity};
     //! A face exists wherever either particle's kernel reaches the other.
     static constexpr NeighborCriterion criterion = NeighborCriterion::Symmetric;
     //! Each pair's flux is integrated by one owner and answered by reactions() (conservative
     //! block steps); the integrator calls reactions() around its kicks.
     static constexpr bool exchanges_reactions = true;
+    //! The options its passes read.
+    using Params = kernels::MfmParams;
 
-    //! Reads the options from the resolved deck.
-    explicit MfmScheme(const io::RunConfig& c) : _max_iterations(c.hydro.h_max_iterations) {
-        auto& p = _params;
-        p.eos.gamma = c.scene.gamma;
-        p.neighbours = c.hydro.neighbours;
-        p.h_tolerance = c.hydro.h_tolerance;
-        p.gizmo_limiter = c.mfm.limiter == "gizmo";
-        p.beta_min = c.mfm.beta_min;
-        p.beta_max = c.mfm.beta_max;
-        p.condition_critical = c.mfm.condition_critical;
-        p.condition_danger = c.mfm.condition_danger;
-        p.courant = c.time.courant;
-        p.acceleration_eta = c.time.acceleration_eta;
-        p.neighbour_step_ratio = c.time.neighbour_step_ratio;
-        p.viscosity = physicalViscosityOf(c);
-    }
+    using VolumePass = kernels::MfmVolumePass<Kernel, MemSpace>;     //!< rho, B, condition
+    using GradientPass = kernels::MfmGradientPass<Kernel, MemSpace>; //!< least-squares gradients
+    using LimiterPass = kernels::MfmLimiterPass<Kernel, MemSpace>;   //!< slope limiter
+    //! The flux pass, with or without GIZMO's pairwise limiter.
+    template <bool Pairwise>
+    using FluxPass = kernels::MfmFluxPass<Kernel, Riemann, MemSpace, Viscosity, Pairwise>;
+    //! The partners' side of a flux evaluation.
+    template <bool Pairwise>
+    using ReactionPass = kernels::MfmReactionPass<Kernel, Riemann, MemSpace, Viscosity, Pairwise>;
+
+    //! A scheme with the options `params`.
+    explicit MfmScheme(const Params& params) : _params(params) {}
 
     //! The options.
-    const kernels::MfmParams& params() const { return _params; }
+    const Params& params() const { return _params; }
     //! The evolved thermal variable: the specific total energy.
     Field thermalField() const { return Field::TotalEnergy; }
 
@@ -78,26 +79,19 @@ public:
                Field::ClosingImpulse | Field::ClosingEnergy | Field::OpeningImpulse |
                Field::OpeningEnergy;
     }
-    //! Fields the passes read from neighbours, which alone need ghost rows. The volume pass
-    //! reads positions and h only, which every ghost has.
-    static constexpr FieldMask ghostFields() {
-        return kGradientGhosts | kLimiterGhosts | kFluxGhosts | kReactionGhosts | kWakeUpGhosts;
+    //! Fields the passes read from neighbours, which alone need ghost rows: the union of what
+    //! each pass declares (the volume pass reads positions and h only, which every ghost has).
+    FieldMask ghostFields() const {
+        return neighbourFields<VolumePass>() | neighbourFields<GradientPass>() |
+               neighbourFields<LimiterPass>() | neighbourFields<FluxPass<false>>() |
+               neighbourFields<FluxPass<true>>() | neighbourFields<ReactionPass<false>>() |
+               neighbourFields<ReactionPass<true>>() | wakeUpFields<dim>();
     }
 
     //! e = u + v^2 / 2 from the initial u, then the first volumes and primitives.
     void initialise(HydroDriver<dim>& driver) {
-        auto& p = driver.particles();
-        const IndexView<> all = allIndices("billow::Mfm::all", p.nLocal());
-        const auto e = p.scalar(Field::TotalEnergy);
-        const auto u = p.scalar(Field::InternalEnergy);
-        const auto v = p.v;
-        forEachIndex(
-            "billow::Mfm::totalEnergy", all, KOKKOS_LAMBDA(const Index i) {
-                double v2 = 0.0;
-                for (int d = 0; d < dim; ++d)
-                    v2 += v(i, d) * v(i, d);
-                e(i) = u(i) + 0.5 * v2;
-            });
+        const IndexView<> all = allIndices("billow::Mfm::all", driver.particles().nLocal());
+        mfmTotalEnergy(driver, all);
         density(driver, all, TimeLine{}, 0);
         thermodynamics(driver, all);
     }
@@ -105,45 +99,20 @@ public:
     //! Volume pass over `rows` inside the h iteration: rho_i, B_i and the condition number.
     void density(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine&, int) {
         ScopedRegion region("billow::Mfm::volume");
-        auto& p = driver.particles();
         auto make_pass = [&](const HIterationState& state) {
-            kernels::MfmVolumePass<Kernel, MemSpace> pass;
+            VolumePass pass;
             pass.params = _params;
-            pass.m = p.m;
-            pass.h = p.h;
-            pass.iteration = state.forPass<dim>(p.h);
-            pass.rho = p.single(Field::Density);
-            pass.condition = p.single(Field::ConditionNumber);
-            pass.B = p.singleTensor(Field::GradientMatrix);
+            driver.bind(pass);
+            pass.iteration = state.forPass<dim>(driver.particles().h);
             return pass;
         };
-        solveSmoothingLengths(driver, rows, make_pass, FieldMask(), _max_iterations,
-                              _params.neighbours, "billow::Mfm::volume");
+        solveSmoothingLengths(driver, rows, make_pass, _params.h_max_iterations, _params.neighbours,
+                              "billow::Mfm::volume");
     }
 
     //! u = e - v^2 / 2 (floored at energy_floor e), P and c of `rows`.
     void thermodynamics(HydroDriver<dim>& driver, const IndexView<>& rows) const {
-        auto& p = driver.particles();
-        const auto rho = p.single(Field::Density);
-        const auto P = p.single(Field::Pressure);
-        const auto c = p.single(Field::SoundSpeed);
-        const auto u = p.scalar(Field::InternalEnergy);
-        const auto e = p.scalar(Field::TotalEnergy);
-        const auto v = p.v;
-        const auto eos = _params.eos;
-        const double floor = _params.energy_floor;
-        forEachIndex(
-            "billow::Mfm::thermodynamics", rows, KOKKOS_LAMBDA(const Index i) {
-                double v2 = 0.0;
-                for (int d = 0; d < dim; ++d)
-                    v2 += v(i, d) * v(i, d);
-                const double u_min = floor * e(i);
-                const double u_i = e(i) - 0.5 * v2;
-                u(i) = u_i > u_min ? u_i : u_min;
-                P(i) = eos.pressureFromEnergy(rho(i), u(i));
-                c(i) = eos.soundSpeed(rho(i), P(i));
-            });
-        ExecSpace().fence();
+        mfmThermodynamics(driver, rows, _params);
     }
 
     //! Gradient, limiter and flux passes over `rows`: accelerations, de/dt, signal velocities
@@ -156,42 +125,24 @@ public:
 
     //! Least-squares gradients of rho, P and v over `rows` (eq. 1.78-1.79), and div v.
     void gradients(HydroDriver<dim>& driver, const IndexView<>& rows) const {
-        auto& p = driver.particles();
-        kernels::MfmGradientPass<Kernel, MemSpace> pass;
-        pass.m = p.m;
-        pass.h = p.h;
-        pass.rho = p.single(Field::Density);
-        pass.P = p.single(Field::Pressure);
-        pass.v = p.v;
-        pass.B = p.singleTensor(Field::GradientMatrix);
-        pass.grad_rho = p.singleVector(Field::DensityGradient);
-        pass.grad_P = p.singleVector(Field::PressureGradient);
-        pass.grad_v = p.singleTensor(Field::VelocityGradient);
-        pass.div = p.single(Field::VelocityDivergence);
-        driver.pass("billow::Mfm::gradients", kGradientGhosts, pass, rows);
+        GradientPass pass;
+        driver.bind(pass);
+        driver.pass("billow::Mfm::gradients", pass, rows);
     }
 
     //! The slope limiter of `mfm.limiter` on the gradients of `rows` (eq. 2.22-2.26).
     void limitGradients(HydroDriver<dim>& driver, const IndexView<>& rows) const {
-        auto& p = driver.particles();
-        kernels::MfmLimiterPass<Kernel, MemSpace> pass;
+        LimiterPass pass;
         pass.params = _params;
-        pass.h = p.h;
-        pass.rho = p.single(Field::Density);
-        pass.P = p.single(Field::Pressure);
-        pass.v = p.v;
-        pass.condition = p.single(Field::ConditionNumber);
-        pass.grad_rho = p.singleVector(Field::DensityGradient);
-        pass.grad_P = p.singleVector(Field::PressureGradient);
-        pass.grad_v = p.singleTensor(Field::VelocityGradient);
-        driver.pass("billow::Mfm::limiter", kLimiterGhosts, pass, rows);
+        driver.bind(pass);
+        driver.pass("billow::Mfm::limiter", pass, rows);
     }
 
     //! Riemann fluxes through every face of `rows` (eq. 1.86) and their step limits; tags
     //! `rows` as covered by this evaluation, for the reactions.
     void fluxes(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line) {
         ++_evaluation;
-        if (_params.gizmo_limiter)
+        if (_params.gizmoLimiter())
             fluxesWith<true>(driver, rows, line);
         else
             fluxesWith<false>(driver, rows, line);
@@ -200,23 +151,12 @@ public:
     //! fluxes, with or without GIZMO's pairwise limiter.
     template <bool Pairwise>
     void fluxesWith(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line) {
-        auto& p = driver.particles();
-        kernels::MfmFluxPass<Kernel, Riemann, MemSpace, Viscosity, Pairwise> pass;
-        pass.face = face<Pairwise>(p);
+        FluxPass<Pairwise> pass;
+        pass.face.params = _params;
         pass.tick = line.tick();
         pass.evaluation = _evaluation;
-        pass.c = p.single(Field::SoundSpeed);
-        pass.step_begin = p.integer(Field::StepBegin);
-        pass.step_end = p.integer(Field::StepEnd);
-        pass.acceleration = p.vector(Field::Acceleration);
-        pass.rate = p.scalar(Field::ThermalRate);
-        pass.signal = p.single(Field::SignalVelocity);
-        pass.dt_limit = p.scalar(Field::TimeStepLimit);
-        pass.evaluated_at = p.integer(Field::EvaluatedAt);
-        pass.evaluated_step = p.integer(Field::EvaluatedStep);
-        if constexpr (Viscosity)
-            pass.dt_diffusion = p.scalar(Field::DiffusionTimeStep);
-        driver.pass("billow::Mfm::flux", kFluxGhosts, pass, rows);
+        driver.bind(pass);
+        driver.pass("billow::Mfm::flux", pass, rows);
     }
 
     //! The partners' side of the last flux evaluation (kernels/mfm/Reaction.hpp): impulses for
@@ -226,7 +166,7 @@ public:
     //! after the opening kicks.
     void reactions(HydroDriver<dim>& driver, const TimeLine& line, int ti_now, bool closing,
                    bool opening) const {
-        if (_params.gizmo_limiter)
+        if (_params.gizmoLimiter())
             reactionsWith<true>(driver, line, ti_now, closing, opening);
         else
             reactionsWith<false>(driver, line, ti_now, closing, opening);
@@ -236,22 +176,15 @@ public:
     template <bool Pairwise>
     void reactionsWith(HydroDriver<dim>& driver, const TimeLine& line, int ti_now, bool closing,
                        bool opening) const {
-        auto& p = driver.particles();
-        kernels::MfmReactionPass<Kernel, Riemann, MemSpace, Viscosity, Pairwise> pass;
-        pass.face = face<Pairwise>(p);
+        ReactionPass<Pairwise> pass;
+        pass.face.params = _params;
         pass.tick = line.tick();
         pass.ti_now = ti_now;
         pass.evaluation = _evaluation;
         pass.closing = closing;
         pass.opening = opening;
-        pass.evaluated_at = p.integer(Field::EvaluatedAt);
-        pass.evaluated_step = p.integer(Field::EvaluatedStep);
-        pass.step_end = p.integer(Field::StepEnd);
-        pass.closing_p = p.vector(Field::ClosingImpulse);
-        pass.closing_E = p.scalar(Field::ClosingEnergy);
-        pass.opening_p = p.vector(Field::OpeningImpulse);
-        pass.opening_E = p.scalar(Field::OpeningEnergy);
-        driver.pass("billow::Mfm::reactions", kReactionGhosts, pass);
+        driver.bind(pass);
+        driver.pass("billow::Mfm::reactions", pass);
         if (closing)
             addImpulses(driver, Field::ClosingImpulse, Field::ClosingEnergy, -1);
     }
@@ -262,54 +195,6 @@ public:
         addImpulses(driver, Field::OpeningImpulse, Field::OpeningEnergy, ti_now);
     }
 
-    //! v_kick += dp / m and e_kick += dE / m for every local; also v and e, except for
-    //! particles whose step begins at `skip_begin` (-1: none skipped).
-    void addImpulses(HydroDriver<dim>& driver, Field momentum, Field energy, int skip_begin) const {
-        auto& p = driver.particles();
-        const auto m = p.m;
-        const auto v = p.v;
-        const auto v_kick = p.vector(Field::KickVelocity);
-        const auto e = p.scalar(Field::TotalEnergy);
-        const auto e_kick = p.scalar(Field::KickThermal);
-        const auto step_begin = p.integer(Field::StepBegin);
-        const auto dp = p.vector(momentum);
-        const auto dE = p.scalar(energy);
-        Kokkos::parallel_for(
-            "billow::Mfm::addImpulses", Kokkos::RangePolicy<ExecSpace>(0, p.nLocal()),
-            KOKKOS_LAMBDA(const Index q) {
-                const bool mid_step = step_begin(q) != skip_begin;
-                for (int d = 0; d < dim; ++d) {
-                    const double dv = dp(q, d) / m(q);
-                    v_kick(q, d) += dv;
-                    if (mid_step)
-                        v(q, d) += dv;
-                }
-                e_kick(q) += dE(q) / m(q);
-                if (mid_step)
-                    e(q) += dE(q) / m(q);
-            });
-        ExecSpace().fence();
-    }
-
-    //! The pair arithmetic's views of the current particle storage.
-    template <bool Pairwise>
-    kernels::MfmFace<Kernel, Riemann, MemSpace, Viscosity, Pairwise>
-    face(const ParticleSet<dim>& p) const {
-        kernels::MfmFace<Kernel, Riemann, MemSpace, Viscosity, Pairwise> f;
-        f.params = _params;
-        f.m = p.m;
-        f.h = p.h;
-        f.rho = p.single(Field::Density);
-        f.P = p.single(Field::Pressure);
-        f.v = p.v;
-        f.grad_rho = p.singleVector(Field::DensityGradient);
-        f.grad_P = p.singleVector(Field::PressureGradient);
-        f.B = p.singleTensor(Field::GradientMatrix);
-        f.grad_v = p.singleTensor(Field::VelocityGradient);
-        f.id = p.id;
-        return f;
-    }
-
     //! Wakes inactive particles (`rows`) next to active ones with much faster signals or much
     //! shorter steps (eq. 2.21, with the MFM signal velocity, beta = 1); returns how many.
     int wakeUp(HydroDriver<dim>& driver, const IndexView<>& rows, const TimeLine& line, int ti_now,
@@ -317,8 +202,9 @@ public:
         // The woken particle keeps its opening kick: its partners received their reactions for
         // that kick already, so redoing it would break conservation. The kick is small: the
         // particle was asleep in quiet gas.
-        return wakeUpInactive(driver, rows, line, ti_now, factor, _params.neighbour_step_ratio, 1.0,
-                              Kernel::support, false, "billow::Mfm::wakeUp");
+        return wakeUpInactive(driver, rows, line, ti_now, factor,
+                              _params.steps.neighbour_step_ratio, 1.0, Kernel::support, false,
+                              "billow::Mfm::wakeUp");
     }
 
     //! Predicts rho and h of every local over dt from div v, as SPH does, then u, P and c from
@@ -343,22 +229,7 @@ public:
     }
 
 private:
-    // Fields every face computation reads from ghosts.
-    static constexpr FieldMask kFaceGhosts =
-        FieldBit::Mass | FieldBit::Id | FieldBit::SmoothingLength | FieldBit::Velocity |
-        Field::Density | Field::Pressure | Field::DensityGradient | Field::PressureGradient |
-        Field::GradientMatrix | Field::VelocityGradient;
-    static constexpr FieldMask kGradientGhosts =
-        FieldBit::Velocity | Field::Density | Field::Pressure;
-    static constexpr FieldMask kLimiterGhosts =
-        FieldBit::SmoothingLength | FieldBit::Velocity | Field::Density | Field::Pressure;
-    static constexpr FieldMask kFluxGhosts =
-        kFaceGhosts | Field::SoundSpeed | Field::StepBegin | Field::StepEnd;
-    static constexpr FieldMask kReactionGhosts =
-        kFaceGhosts | Field::EvaluatedAt | Field::EvaluatedStep | Field::StepEnd;
-
-    kernels::MfmParams _params;
-    int _max_iterations;
+    Params _params;
     int _evaluation = 0; // flux evaluations so far: tags which particles the last one covered
 };
 

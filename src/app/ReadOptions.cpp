@@ -1,30 +1,34 @@
-//! \brief Reading and range-checking of the deck sections.
-#include "io/Params.hpp"
+//! \brief Reading and range-checking of the deck sections into the options of the rooms that use
+//! them: io's SectionReader parses and checks each value, this file says which key fills which
+//! member.
+#include "app/RunOptions.hpp"
+
+#include "hydro/PhysicalViscosityModel.hpp"
+#include "scenes/Generators.hpp"
+#include "smoothing/KernelList.hpp"
 
 #include <cmath>
 
-namespace billow::io {
+namespace billow {
 
+namespace {
+
+using io::Deck;
+using io::SectionReader;
+
+template <class... Defs>
+std::vector<std::string> namesOf(kernels::KernelDefList<Defs...>) {
+    return {Defs::name...};
+}
+
+// Names accepted by hydro.kernel: the kernel list's, in its order.
 const std::vector<std::string>& kernelNames() {
-    static const std::vector<std::string> names{"cubic_spline", "quintic_spline", "wendland_c2",
-                                                "wendland_c4", "wendland_c6"};
+    static const std::vector<std::string> names = namesOf(kernels::AllKernelDefs{});
     return names;
 }
 
-const std::vector<std::string>& schemeNames() {
-    static const std::vector<std::string> names{"sph", "mfm"};
-    return names;
-}
-
-const std::vector<std::string>& generatorNames() {
-    static const std::vector<std::string> names{"lattice", "shock_tube",       "sedov",
-                                                "gresho",  "kelvin_helmholtz", "shear_ramp",
-                                                "mcnally", "shear_wave"};
-    return names;
-}
-
-SceneParams SceneParams::read(Deck& deck) {
-    SceneParams p;
+SceneOptions readScene(Deck& deck) {
+    SceneOptions p;
     SectionReader r(deck, "scene", true);
     p.dimension = r.get("dimension", p.dimension);
     if (p.dimension < 1 || p.dimension > 3)
@@ -51,7 +55,7 @@ SceneParams SceneParams::read(Deck& deck) {
             ic.fail("file", "the path of an HDF5 initial-conditions file");
         ic.finish();
     } else {
-        p.generator = ic.choice("generator", "", generatorNames());
+        p.generator = ic.choice("generator", "", scenes::generatorNames());
     }
     r.finish();
     if (p.box.empty() && p.ic_file.empty())
@@ -59,10 +63,12 @@ SceneParams SceneParams::read(Deck& deck) {
     return p;
 }
 
-HydroParams HydroParams::read(Deck& deck) {
-    HydroParams p;
+HydroOptions readHydro(Deck& deck) {
+    HydroOptions p;
     SectionReader r(deck, "hydro");
-    p.scheme = r.choice("scheme", p.scheme, schemeNames());
+    p.scheme = r.choice("scheme", p.scheme,
+                        {{schemeName(SchemeKind::Sph), SchemeKind::Sph},
+                         {schemeName(SchemeKind::Mfm), SchemeKind::Mfm}});
     p.kernel = r.choice("kernel", p.kernel, kernelNames());
     p.neighbours = r.get("neighbours", p.neighbours);
     if (!(p.neighbours >= 2.0 && p.neighbours <= 10000.0))
@@ -70,8 +76,13 @@ HydroParams HydroParams::read(Deck& deck) {
     p.search_skin = r.get("search_skin", p.search_skin);
     if (!(p.search_skin >= 0.0 && p.search_skin <= 1.0))
         r.fail("search_skin", "a number in [0, 1]");
-    p.neighbour_list = r.choice("neighbour_list", p.neighbour_list, {"indices", "bits", "cells"});
-    p.formulation = r.choice("formulation", p.formulation, {"entropy", "energy"});
+    p.neighbour_list = r.choice("neighbour_list", p.neighbour_list,
+                                {{"indices", NeighborStorage::Indices},
+                                 {"bits", NeighborStorage::Bits},
+                                 {"cells", NeighborStorage::Cells}});
+    p.formulation = r.choice(
+        "formulation", p.formulation,
+        {{"entropy", kernels::Formulation::Entropy}, {"energy", kernels::Formulation::Energy}});
     p.h_tolerance = r.get("h_tolerance", p.h_tolerance);
     if (!(p.h_tolerance > 0.0 && p.h_tolerance < 0.1))
         r.fail("h_tolerance", "a relative tolerance in (0, 0.1)");
@@ -81,8 +92,6 @@ HydroParams HydroParams::read(Deck& deck) {
     r.finish();
     return p;
 }
-
-namespace {
 
 // The alpha, alpha_min and alpha_max keys of a dissipation switch, each in [0, 10].
 void readAlphas(SectionReader& r, const std::string& section, double& alpha, double& alpha_min,
@@ -98,12 +107,12 @@ void readAlphas(SectionReader& r, const std::string& section, double& alpha, dou
         r.fail("alpha_max", "a number <= 10");
 }
 
-} // namespace
-
-ViscosityParams ViscosityParams::read(Deck& deck) {
-    ViscosityParams p;
+kernels::ArtificialViscosityOptions readViscosity(Deck& deck) {
+    kernels::ArtificialViscosityOptions p;
     SectionReader r(deck, "viscosity");
-    p.mode = r.choice("mode", p.mode, {"constant", "cullen_dehnen"});
+    p.mode = r.choice("mode", p.mode,
+                      {{"constant", kernels::ViscositySwitch::Constant},
+                       {"cullen_dehnen", kernels::ViscositySwitch::CullenDehnen}});
     readAlphas(r, "viscosity", p.alpha, p.alpha_min, p.alpha_max);
     p.beta = r.get("beta", p.beta);
     if (!(p.beta >= 0.0 && p.beta <= 10.0))
@@ -116,20 +125,27 @@ ViscosityParams ViscosityParams::read(Deck& deck) {
     return p;
 }
 
-ConductivityParams ConductivityParams::read(Deck& deck) {
-    ConductivityParams p;
+kernels::ArtificialConductivityOptions readConductivity(Deck& deck) {
+    kernels::ArtificialConductivityOptions p;
     SectionReader r(deck, "conductivity");
-    p.mode = r.choice("mode", p.mode, {"off", "constant", "time_dependent"});
+    p.mode = r.choice("mode", p.mode,
+                      {{"off", kernels::ConductivityMode::Off},
+                       {"constant", kernels::ConductivityMode::Constant},
+                       {"time_dependent", kernels::ConductivityMode::TimeDependent}});
     readAlphas(r, "conductivity", p.alpha, p.alpha_min, p.alpha_max);
     r.finish();
     return p;
 }
 
-MfmParams MfmParams::read(Deck& deck) {
-    MfmParams p;
+kernels::MfmOptions readMfm(Deck& deck) {
+    kernels::MfmOptions p;
     SectionReader r(deck, "mfm");
-    p.limiter = r.choice("limiter", p.limiter, {"springel", "gizmo"});
-    p.riemann = r.choice("riemann", p.riemann, {"hllc", "exact"});
+    p.limiter = r.choice(
+        "limiter", p.limiter,
+        {{"springel", kernels::SlopeLimiter::Springel}, {"gizmo", kernels::SlopeLimiter::Gizmo}});
+    p.riemann = r.choice(
+        "riemann", p.riemann,
+        {{"hllc", kernels::RiemannSolverKind::Hllc}, {"exact", kernels::RiemannSolverKind::Exact}});
     p.beta_min = r.get("beta_min", p.beta_min);
     p.beta_max = r.get("beta_max", p.beta_max);
     if (!(p.beta_min > 0.0 && p.beta_min <= p.beta_max))
@@ -146,8 +162,8 @@ MfmParams MfmParams::read(Deck& deck) {
     return p;
 }
 
-UnitsParams UnitsParams::read(Deck& deck) {
-    UnitsParams p;
+Units readUnits(Deck& deck) {
+    Units p;
     SectionReader r(deck, "units");
     auto positive = [&](const char* key, double& value) {
         value = r.get(key, value);
@@ -162,11 +178,14 @@ UnitsParams UnitsParams::read(Deck& deck) {
     return p;
 }
 
-PhysicalViscosityParams PhysicalViscosityParams::read(Deck& deck) {
-    PhysicalViscosityParams p;
+kernels::PhysicalViscosityOptions readPhysicalViscosity(Deck& deck) {
+    using Mode = kernels::PhysicalViscosityMode;
+    kernels::PhysicalViscosityOptions p;
     SectionReader r(deck, "physical_viscosity");
-    p.mode = r.choice("mode", p.mode, {"off", "braginskii", "constant"});
-    if (p.mode == "braginskii") {
+    p.mode = r.choice(
+        "mode", p.mode,
+        {{"off", Mode::Off}, {"braginskii", Mode::Braginskii}, {"constant", Mode::Constant}});
+    if (p.mode == Mode::Braginskii) {
         p.shear_fraction = r.get("shear_fraction", p.shear_fraction);
         if (!(p.shear_fraction >= 0.0))
             r.fail("shear_fraction", "a fraction of the Braginskii viscosity >= 0");
@@ -176,12 +195,12 @@ PhysicalViscosityParams PhysicalViscosityParams::read(Deck& deck) {
         p.coulomb_logarithm = r.get("coulomb_logarithm", p.coulomb_logarithm);
         if (!(p.coulomb_logarithm > 0.0))
             r.fail("coulomb_logarithm", "a positive number");
-    } else if (p.mode == "constant") {
+    } else if (p.mode == Mode::Constant) {
         p.shear_viscosity = r.require<double>("shear_viscosity");
         if (!(p.shear_viscosity >= 0.0))
             r.fail("shear_viscosity", "a dynamic viscosity eta >= 0 in internal units");
     }
-    if (p.mode != "off") {
+    if (p.mode != Mode::Off) {
         p.bulk_ratio = r.get("bulk_ratio", p.bulk_ratio);
         if (!(p.bulk_ratio >= 0.0))
             r.fail("bulk_ratio", "a ratio zeta / eta >= 0");
@@ -193,8 +212,8 @@ PhysicalViscosityParams PhysicalViscosityParams::read(Deck& deck) {
     return p;
 }
 
-AnalysisParams AnalysisParams::read(Deck& deck) {
-    AnalysisParams p;
+analysis::KhiOptions readAnalysis(Deck& deck) {
+    analysis::KhiOptions p;
     SectionReader r(deck, "analysis");
     p.khi = r.get("khi", p.khi);
     p.wavelength = r.get("wavelength", p.wavelength);
@@ -203,7 +222,9 @@ AnalysisParams AnalysisParams::read(Deck& deck) {
     p.interface = r.get("interface", p.interface);
     if (!(p.interface >= 0.0))
         r.fail("interface", "a height >= 0 above the box centre (0: a quarter of L_y)");
-    p.mode_sum = r.choice("mode_sum", p.mode_sum, {"thesis", "mcnally"});
+    p.mode_sum =
+        r.choice("mode_sum", p.mode_sum,
+                 {{"thesis", analysis::ModeSum::Thesis}, {"mcnally", analysis::ModeSum::McNally}});
     auto bins = [&](const char* key, int& value) {
         value = r.get(key, value);
         if (value < 2 || value > 100000)
@@ -228,40 +249,41 @@ AnalysisParams AnalysisParams::read(Deck& deck) {
     return p;
 }
 
-TimeParams TimeParams::read(Deck& deck) {
-    TimeParams p;
+TimeOptions readTime(Deck& deck) {
+    TimeOptions p;
     SectionReader r(deck, "time");
     p.begin_given = r.has("begin");
     p.begin = r.get("begin", p.begin);
     p.end = r.get("end", p.end);
     if (p.end < p.begin)
         r.fail("end", "a time >= time.begin (" + std::to_string(p.begin) + ")");
-    p.courant = r.get("courant", p.courant);
-    if (!(p.courant > 0.0 && p.courant <= 1.0))
+    p.steps.courant = r.get("courant", p.steps.courant);
+    if (!(p.steps.courant > 0.0 && p.steps.courant <= 1.0))
         r.fail("courant", "a number in (0, 1]");
     p.max_steps = r.get("max_steps", p.max_steps);
     if (p.max_steps < 0)
         r.fail("max_steps", "an integer >= 0");
-    p.step_mode = r.choice("step_mode", p.step_mode, {"block", "global"});
+    p.step_mode = r.choice("step_mode", p.step_mode,
+                           {{"block", StepMode::Block}, {"global", StepMode::Global}});
     p.max_dt = r.get("max_dt", p.max_dt);
     if (!(p.max_dt >= 0.0))
         r.fail("max_dt", "a time >= 0 (0: the output interval)");
-    p.acceleration_eta = r.get("acceleration_eta", p.acceleration_eta);
-    if (!(p.acceleration_eta > 0.0))
+    p.steps.acceleration_eta = r.get("acceleration_eta", p.steps.acceleration_eta);
+    if (!(p.steps.acceleration_eta > 0.0))
         r.fail("acceleration_eta", "a positive number");
     p.wake_up = r.get("wake_up", p.wake_up);
     p.wake_up_factor = r.get("wake_up_factor", p.wake_up_factor);
     if (!(p.wake_up_factor >= 1.0))
         r.fail("wake_up_factor", "a number >= 1");
-    p.neighbour_step_ratio = r.get("neighbour_step_ratio", p.neighbour_step_ratio);
-    if (!(p.neighbour_step_ratio >= 1.0))
+    p.steps.neighbour_step_ratio = r.get("neighbour_step_ratio", p.steps.neighbour_step_ratio);
+    if (!(p.steps.neighbour_step_ratio >= 1.0))
         r.fail("neighbour_step_ratio", "a number >= 1");
     r.finish();
     return p;
 }
 
-OutputParams OutputParams::read(Deck& deck) {
-    OutputParams p;
+OutputOptions readOutput(Deck& deck) {
+    OutputOptions p;
     SectionReader r(deck, "output");
     p.directory = r.get("directory", p.directory);
     if (p.directory.empty())
@@ -272,7 +294,10 @@ OutputParams OutputParams::read(Deck& deck) {
     p.diagnostics_every = r.get("diagnostics_every", p.diagnostics_every);
     if (p.diagnostics_every < 1)
         r.fail("diagnostics_every", "an integer >= 1");
-    p.progress = r.choice("progress", p.progress, {"auto", "always", "never"});
+    p.progress = r.choice("progress", p.progress,
+                          {{"auto", io::ProgressMode::Auto},
+                           {"always", io::ProgressMode::Always},
+                           {"never", io::ProgressMode::Never}});
     p.checkpoint_every = r.get("checkpoint_every", p.checkpoint_every);
     if (!(p.checkpoint_every >= 0.0))
         r.fail("checkpoint_every", "wall-clock seconds >= 0 (0: no periodic restart files)");
@@ -280,8 +305,8 @@ OutputParams OutputParams::read(Deck& deck) {
     return p;
 }
 
-ParallelParams ParallelParams::read(Deck& deck) {
-    ParallelParams p;
+ParallelOptions readParallel(Deck& deck) {
+    ParallelOptions p;
     SectionReader r(deck, "parallel");
     p.imbalance = r.get("imbalance", p.imbalance);
     if (!(p.imbalance >= 1.0))
@@ -290,7 +315,9 @@ ParallelParams ParallelParams::read(Deck& deck) {
     return p;
 }
 
-RunConfig RunConfig::read(Deck& deck) {
+} // namespace
+
+RunOptions readRunOptions(Deck& deck) {
     static const std::vector<std::string> sections{
         "scene", "hydro",  "viscosity", "conductivity", "mfm", "units", "physical_viscosity",
         "time",  "output", "analysis",  "parallel"};
@@ -306,19 +333,72 @@ RunConfig RunConfig::read(Deck& deck) {
                              "'; allowed: scene | hydro | viscosity | conductivity | mfm | units | "
                              "physical_viscosity | time | output | analysis | parallel");
     }
-    RunConfig c;
-    c.scene = SceneParams::read(deck);
-    c.hydro = HydroParams::read(deck);
-    c.viscosity = ViscosityParams::read(deck);
-    c.conductivity = ConductivityParams::read(deck);
-    c.mfm = MfmParams::read(deck);
-    c.units = UnitsParams::read(deck);
-    c.physical_viscosity = PhysicalViscosityParams::read(deck);
-    c.analysis = AnalysisParams::read(deck);
-    c.time = TimeParams::read(deck);
-    c.output = OutputParams::read(deck);
-    c.parallel = ParallelParams::read(deck);
+    RunOptions c;
+    c.scene = readScene(deck);
+    c.hydro = readHydro(deck);
+    c.viscosity = readViscosity(deck);
+    c.conductivity = readConductivity(deck);
+    c.mfm = readMfm(deck);
+    c.units = readUnits(deck);
+    c.physical_viscosity = readPhysicalViscosity(deck);
+    c.analysis = readAnalysis(deck);
+    c.time = readTime(deck);
+    c.output = readOutput(deck);
+    c.parallel = readParallel(deck);
     return c;
 }
 
-} // namespace billow::io
+SceneOptions readSceneOptions(Deck& deck) {
+    return readScene(deck);
+}
+
+analysis::KhiOptions readKhiOptions(Deck& deck) {
+    return readAnalysis(deck);
+}
+
+SchemeVariant variantOf(const RunOptions& c) {
+    SchemeVariant v;
+    v.scheme = c.hydro.scheme;
+    v.conduction =
+        c.hydro.scheme == SchemeKind::Sph && c.conductivity.mode != kernels::ConductivityMode::Off;
+    v.riemann =
+        c.hydro.scheme == SchemeKind::Mfm ? c.mfm.riemann : kernels::RiemannSolverKind::Hllc;
+    v.viscosity = c.physical_viscosity.mode != kernels::PhysicalViscosityMode::Off;
+    return v;
+}
+
+namespace {
+
+kernels::SphParams sphParamsOf(const RunOptions& c) {
+    kernels::SphParams p;
+    p.eos.gamma = c.scene.gamma;
+    p.formulation = c.hydro.formulation;
+    p.neighbours = c.hydro.neighbours;
+    p.h_tolerance = c.hydro.h_tolerance;
+    p.h_max_iterations = c.hydro.h_max_iterations;
+    p.artificial_viscosity = c.viscosity;
+    p.conductivity = c.conductivity;
+    p.steps = c.time.steps;
+    p.physical_viscosity = physicalViscosityOf(c.physical_viscosity, c.units, c.scene.gamma);
+    return p;
+}
+
+kernels::MfmParams mfmParamsOf(const RunOptions& c) {
+    kernels::MfmParams p;
+    p.eos.gamma = c.scene.gamma;
+    p.neighbours = c.hydro.neighbours;
+    p.h_tolerance = c.hydro.h_tolerance;
+    p.h_max_iterations = c.hydro.h_max_iterations;
+    p.mfm = c.mfm;
+    p.steps = c.time.steps;
+    p.physical_viscosity = physicalViscosityOf(c.physical_viscosity, c.units, c.scene.gamma);
+    return p;
+}
+
+} // namespace
+
+SchemeParams schemeParamsOf(const RunOptions& c) {
+    return {sphParamsOf(c), mfmParamsOf(c)};
+}
+
+} // namespace billow

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace billow::io {
+namespace billow {
 
 //! One named per-particle dataset, `columns` values per particle, row-major.
 struct Dataset {
@@ -37,4 +37,4 @@ struct ParticleData {
     std::size_t globalSize() const { return total > 0 ? total : size(); }
 };
 
-} // namespace billow::io
+} // namespace billow
