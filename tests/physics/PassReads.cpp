@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <stdexcept>
+#include <string>
 
 namespace {
 
@@ -117,10 +119,9 @@ struct ReadsUndeclaredNeighbourField {
     KOKKOS_INLINE_FUNCTION void finish(int i, const Accumulator& a) const { out(i) = a.sum; }
 };
 
-TEST(PassReadsDeathTest, ANeighbourReadOfAnOwnFieldStops) {
+TEST(PassReads, ANeighbourReadOfAnOwnFieldStops) {
     if (!kChecksReads)
         GTEST_SKIP() << "needs BILLOW_CHECK_PASS_READS (scripts/build asan)";
-    GTEST_FLAG_SET(death_test_style, "threadsafe");
     const ParticleData ics = ghostScene();
     const FieldMask fields = kCoreFields | Field::Density | Field::TimeStepLimit;
     Box<3> box;
@@ -134,7 +135,15 @@ TEST(PassReadsDeathTest, ANeighbourReadOfAnOwnFieldStops) {
     ReadsUndeclaredNeighbourField pass;
     driver.bind(pass);
     const IndexView<> all = allIndices("test::all", driver.particles().nLocal());
-    EXPECT_DEATH(driver.pass("test::undeclared", pass, all), "View bounds error of view");
+    // The Serial back end's bounds check throws (a device's aborts the kernel).
+    try {
+        driver.pass("test::undeclared", pass, all);
+        ADD_FAILURE() << "reading the density of a ghost through an `own` View must stop";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("View bounds error of view billow::Density"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 } // namespace
