@@ -16,6 +16,8 @@ option(BILLOW_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehavi
 option(BILLOW_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
 option(BILLOW_NATIVE "Compile for this machine's CPU (-march=native): the pair loops' lanes \
 vectorise with its gathers; OFF for a binary that runs on any x86-64" ON)
+option(BILLOW_PRECOMPILED_HEADERS "Parse Kokkos' headers once for all of billow's units (not \
+under nvcc or hipcc, which take no precompiled headers)" ON)
 
 find_package(Kokkos 3.4 REQUIRED)
 find_package(MPI REQUIRED COMPONENTS C)
@@ -68,6 +70,21 @@ if(BILLOW_ENABLE_SANITIZERS)
   target_link_options(billow_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Kokkos' core header and the standard headers it pulls in are most of what every unit parses:
+# they are parsed once, into billow_core's precompiled header, which every other target reuses
+# (their flags are the same billow_warnings flags; the tests have one with GoogleTest too,
+# tests/CMakeLists.txt). Eigen stays out: the units that include it are too few to pay for
+# loading a larger header in every other.
+set(BILLOW_PRECOMPILED <Kokkos_Core.hpp> <string> <vector>)
+if(Kokkos_ENABLE_CUDA OR Kokkos_ENABLE_HIP)
+  set(BILLOW_PRECOMPILED_HEADERS OFF)
+endif()
+function(billow_precompiled_headers target)
+  if(BILLOW_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} REUSE_FROM billow_core)
+  endif()
+endfunction()
+
 # billow::kernels: header-only, device-callable physics (what is computed).
 add_library(billow_kernels INTERFACE)
 add_library(billow::kernels ALIAS billow_kernels)
@@ -78,8 +95,10 @@ target_link_libraries(billow_kernels INTERFACE Kokkos::kokkos Eigen3::Eigen)
 # it. A room's headers are reachable through its target alone: its include root holds one
 # link, rooms/<room>/<room> -> src/<room>, so "hydro/X.hpp" resolves only in rooms that link
 # hydro, and an include across the layering fails the build.
+# HOST: a room of host-side bookkeeping (files, decks, analysis, the command line) whose speed
+# does not matter to a step; it compiles at -O2 in Release builds, a quarter less compile time.
 function(billow_room name)
-  cmake_parse_arguments(ROOM "" "" "SOURCES;LINKS" ${ARGN})
+  cmake_parse_arguments(ROOM "HOST" "" "SOURCES;LINKS" ${ARGN})
   set(root ${PROJECT_BINARY_DIR}/rooms/${name})
   file(MAKE_DIRECTORY ${root})
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${name} ${root}/${name} SYMBOLIC)
@@ -87,6 +106,16 @@ function(billow_room name)
   add_library(billow::${name} ALIAS billow_${name})
   target_include_directories(billow_${name} PUBLIC ${root})
   target_link_libraries(billow_${name} PUBLIC ${ROOM_LINKS} PRIVATE billow_warnings)
+  if(ROOM_HOST)
+    target_compile_options(billow_${name} PRIVATE $<$<CONFIG:Release>:-O2>)
+  endif()
+  if(name STREQUAL "core")
+    if(BILLOW_PRECOMPILED_HEADERS)
+      target_precompile_headers(billow_core PRIVATE ${BILLOW_PRECOMPILED})
+    endif()
+  else()
+    billow_precompiled_headers(billow_${name})
+  endif()
 endfunction()
 
 # The smoothing kernels: the one list of kernels/smoothing/KernelList.hpp (AllKernelDefs) is
@@ -192,13 +221,14 @@ ${registry_entries}    };
 list(APPEND BILLOW_INSTANTIATIONS ${registry})
 
 billow_room(core SOURCES src/core/ParticleSet.cpp LINKS billow::kernels)
-billow_room(neighbors SOURCES src/neighbors/VerletList.cpp LINKS billow::core)
+billow_room(neighbors SOURCES src/neighbors/NeighborList.cpp src/neighbors/VerletList.cpp
+            LINKS billow::core)
 billow_room(comm
   SOURCES src/comm/AgreeOnError.cpp src/comm/Communicator.cpp src/comm/Decomposition.cpp
           src/comm/Domains.cpp src/comm/GatherParticles.cpp src/comm/GhostExchange.cpp
           src/comm/Halo.cpp src/comm/Migrate.cpp
   LINKS billow::core MPI::MPI_C)
-billow_room(io
+billow_room(io HOST
   SOURCES src/io/AtomicFile.cpp src/io/Deck.cpp src/io/Hdf5.cpp src/io/HostTransfer.cpp
           src/io/InitialConditions.cpp src/io/Progress.cpp src/io/Restart.cpp src/io/Snapshot.cpp
   LINKS billow::comm yaml-cpp ${HDF5_C_LIBRARIES})
@@ -209,16 +239,16 @@ billow_room(hydro
           src/hydro/mfm/MfmSteps.cpp src/hydro/sph/SphSteps.cpp ${BILLOW_INSTANTIATIONS}
   LINKS billow::neighbors billow::comm)
 billow_room(integrate SOURCES src/integrate/KickDriftKick.cpp LINKS billow::hydro)
-billow_room(analysis
+billow_room(analysis HOST
   SOURCES src/analysis/ErfFit.cpp src/analysis/KhiAnalysis.cpp src/analysis/KhiDiagnostics.cpp
           src/analysis/SedovSolution.cpp src/analysis/ShockTube.cpp src/analysis/Totals.cpp
   LINKS billow::io)
-billow_room(scenes
+billow_room(scenes HOST
   SOURCES src/scenes/Generators.cpp src/scenes/Gresho.cpp src/scenes/KelvinHelmholtz.cpp
           src/scenes/Lattice.cpp src/scenes/Sedov.cpp src/scenes/ShearFlows.cpp
           src/scenes/ShockTube.cpp
   LINKS billow::io)
-billow_room(app
+billow_room(app HOST
   SOURCES src/app/Analyse.cpp src/app/BuildInfo.cpp src/app/Factory.cpp src/app/ReadOptions.cpp
           src/app/Simulation.cpp src/app/Stepper.cpp src/app/StopSignal.cpp
   LINKS billow::integrate billow::analysis billow::scenes)
@@ -237,6 +267,7 @@ configure_file(src/app/DefaultDeck.hpp.in ${PROJECT_BINARY_DIR}/generated/app/De
 add_executable(billow src/app/main.cpp)
 target_include_directories(billow PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(billow PRIVATE billow::app billow_warnings)
+billow_precompiled_headers(billow)
 
 if(BILLOW_ENABLE_TESTS)
   enable_testing()

@@ -2,14 +2,18 @@
 find_package(benchmark REQUIRED)
 add_executable(billow_bench_neighbors NeighborBuild.cpp)
 target_link_libraries(billow_bench_neighbors PRIVATE billow::app benchmark::benchmark billow_warnings)
+billow_precompiled_headers(billow_bench_neighbors)
 add_executable(billow_bench_sph SphStep.cpp)
 target_link_libraries(billow_bench_sph PRIVATE billow::app benchmark::benchmark billow_warnings)
+billow_precompiled_headers(billow_bench_sph)
 add_executable(billow_bench_mfm MfmStep.cpp)
 target_link_libraries(billow_bench_mfm PRIVATE billow::app benchmark::benchmark billow_warnings)
+billow_precompiled_headers(billow_bench_mfm)
 # The accuracy-cost sweep (perf/pareto) runs the validation harness of tests/support.
 if(TARGET billow_validation_support)
   add_executable(billow_pareto Pareto.cpp)
   target_link_libraries(billow_pareto PRIVATE billow_validation_support billow_warnings)
+  billow_precompiled_headers(billow_pareto)
 endif()
 # Kokkos Tools library timing kernels and regions by label (perf/tools/KernelTimer.cpp).
 add_library(billow_kernel_timer SHARED tools/KernelTimer.cpp)

@@ -7,7 +7,7 @@
 #pragma once
 
 #include "app/RunOptions.hpp"
-#include "hydro/SchemeAdapter.hpp"
+#include "hydro/SchemeRegistry.hpp"
 #include "integrate/KickDriftKick.hpp"
 #include "io/HostTransfer.hpp"
 
@@ -15,6 +15,7 @@
 
 #include <memory>
 #include <random>
+#include <stdexcept>
 
 namespace billow::bench {
 
@@ -41,12 +42,16 @@ struct ConstantViscosityDeck {
     }
 };
 
-//! The lattice, its driver and an integrator for scheme `Scheme`, with global steps.
+//! The lattice, its driver and an integrator for scheme `Scheme`, with global steps. The
+//! scheme is the build's compiled one (the registry's, as a run takes it), so a benchmark of a
+//! step or of density and force instantiates nothing of the scheme; `scheme()` is a second
+//! object of the type itself, for a benchmark of one of its passes alone.
 template <class Scheme>
 struct LatticeScene {
     using Kernel = typename Scheme::KernelType;
     RunOptions config;                            //!< options (defaults + n_ngb)
-    std::unique_ptr<SchemeAdapter<Scheme>> steps; //!< the scheme, as the integrator sees it
+    std::unique_ptr<SchemeSteps<3>> steps;        //!< the compiled scheme
+    std::unique_ptr<Scheme> bare;                 //!< the same scheme, for single passes
     std::unique_ptr<HydroDriver<3>> driver;       //!< particles and lists
     std::unique_ptr<KickDriftKick<3>> integrator; //!< time loop
     IndexView<> all;                              //!< every local
@@ -72,8 +77,14 @@ struct LatticeScene {
         config.hydro.neighbours = n_ngb;
         config.time.step_mode = StepMode::Global;
         SceneDeck<Scheme>::apply(config);
-        steps = std::make_unique<SchemeAdapter<Scheme>>(
-            std::get<typename Scheme::Params>(schemeParamsOf(config)));
+        const RegistryEntry* entry =
+            findScheme(Scheme::variant, Kernel::Definition::name, Kernel::dim);
+        if (!entry)
+            throw std::runtime_error("billow: this build lacks the benchmark's scheme " +
+                                     variantName(Scheme::variant));
+        const SchemeParams params = schemeParamsOf(config);
+        steps = std::get<std::unique_ptr<SchemeSteps<3>>>(entry->make(params));
+        bare = std::make_unique<Scheme>(std::get<typename Scheme::Params>(params));
         Box<3> box;
         for (int d = 0; d < 3; ++d)
             box.length[d] = ics.box[d];
@@ -86,8 +97,8 @@ struct LatticeScene {
         all = integrator->everyone();
     }
 
-    //! The scheme.
-    Scheme& scheme() { return steps->scheme(); }
+    //! The scheme as its own type, on the same particles (its single passes).
+    Scheme& scheme() { return *bare; }
     //! Local particles.
     Index n() const { return driver->particles().nLocal(); }
     //! Stored pairs of the neighbour list.

@@ -33,7 +33,7 @@ template <class Scheme>
 void volumePass(benchmark::State& state) {
     auto& s = bench::latticeScene<Scheme>(state);
     for (auto _ : state)
-        s.scheme().density(*s.driver, s.all, TimeLine{}, 0);
+        s.steps->density(*s.driver, s.all, TimeLine{}, 0);
     bench::reportCounters(state, s, s.pairs());
 }
 

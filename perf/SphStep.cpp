@@ -29,7 +29,7 @@ template <class Scheme>
 void densityPass(benchmark::State& state) {
     auto& s = bench::latticeScene<Scheme>(state);
     for (auto _ : state)
-        s.scheme().density(*s.driver, s.all, TimeLine{}, 0);
+        s.steps->density(*s.driver, s.all, TimeLine{}, 0);
     bench::reportCounters(state, s, s.pairs());
 }
 
@@ -37,7 +37,7 @@ template <class Scheme>
 void forcePass(benchmark::State& state) {
     auto& s = bench::latticeScene<Scheme>(state);
     for (auto _ : state)
-        s.scheme().force(*s.driver, s.all, TimeLine{});
+        s.steps->force(*s.driver, s.all, TimeLine{});
     bench::reportCounters(state, s, s.pairs());
 }
 

@@ -2,17 +2,36 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Tests compile at -O2 in Release builds, a quarter less compile time: what they check does not
+# depend on it (no flag of billow's reassociates floating point). PairLanes.cpp keeps -O3: it
+# checks the pair loops' vectorised lanes against one pair at a time, as the schemes' units
+# compile them.
+add_library(billow_test_flags INTERFACE)
+target_compile_options(billow_test_flags INTERFACE $<$<CONFIG:Release>:-O2>)
+set_source_files_properties(unit/PairLanes.cpp PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-O3>)
+
 # The validation harness (runs decks in-process, errors against exact references), shared by
 # the tests and the accuracy-cost report (perf/Pareto.cpp).
 add_library(billow_validation_support STATIC support/SceneRun.cpp support/ShockTubeErrors.cpp
             support/SceneErrors.cpp)
 target_compile_definitions(billow_validation_support PRIVATE
                            BILLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(billow_validation_support PUBLIC billow::app billow_warnings)
+target_link_libraries(billow_validation_support PUBLIC billow::app billow_warnings
+                      PRIVATE billow_test_flags)
 target_include_directories(billow_validation_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+billow_precompiled_headers(billow_validation_support)
 
 add_library(billow_test_main STATIC support/KokkosMain.cpp)
-target_link_libraries(billow_test_main PUBLIC billow_validation_support GTest::gtest)
+target_link_libraries(billow_test_main PUBLIC billow_validation_support GTest::gtest billow_test_flags)
+# The test executables' own precompiled header: billow_core's and GoogleTest's.
+if(BILLOW_PRECOMPILED_HEADERS)
+  target_precompile_headers(billow_test_main PRIVATE ${BILLOW_PRECOMPILED} <gtest/gtest.h>)
+endif()
+function(billow_test_precompiled_headers target)
+  if(BILLOW_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} REUSE_FROM billow_test_main)
+  endif()
+endfunction()
 
 # One executable per test directory keeps link time down; each TEST is its own ctest entry.
 add_executable(billow_unit_tests
@@ -33,12 +52,14 @@ add_executable(billow_unit_tests
   unit/KhiDiagnostics.cpp
   unit/SchemeContract.cpp)
 target_link_libraries(billow_unit_tests PRIVATE billow_test_main)
+billow_test_precompiled_headers(billow_unit_tests)
 gtest_discover_tests(billow_unit_tests PROPERTIES LABELS unit ENVIRONMENT OMP_PROC_BIND=false
                      DISCOVERY_TIMEOUT 60)
 
 add_executable(billow_physics_tests physics/FreeStreaming.cpp physics/BadState.cpp
                physics/MfmGradients.cpp physics/ViscousTerms.cpp physics/PassReads.cpp)
 target_link_libraries(billow_physics_tests PRIVATE billow_test_main)
+billow_test_precompiled_headers(billow_physics_tests)
 gtest_discover_tests(billow_physics_tests PROPERTIES LABELS physics ENVIRONMENT OMP_PROC_BIND=false
                      DISCOVERY_TIMEOUT 60)
 
@@ -47,6 +68,7 @@ add_executable(billow_validation_tests physics/SodShockTube.cpp physics/SedovBla
                physics/GreshoVortex.cpp physics/PairingInstability.cpp
                physics/MfmShockTubes.cpp physics/ViscousFlows.cpp physics/KhiGrowth.cpp)
 target_link_libraries(billow_validation_tests PRIVATE billow_test_main)
+billow_test_precompiled_headers(billow_validation_tests)
 # One at a time: each uses every core, and OpenMP teams sharing cores spin-wait each other
 # into slowdowns of 10x and more.
 gtest_discover_tests(billow_validation_tests PROPERTIES LABELS validation RUN_SERIAL TRUE
@@ -81,7 +103,9 @@ if(BILLOW_MPIEXEC)
   set(BILLOW_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
       OMP_PROC_BIND=false)
   add_executable(billow_mpi_tests mpi/MpiMain.cpp mpi/HaloNeighbours.cpp mpi/ParallelFiles.cpp)
-  target_link_libraries(billow_mpi_tests PRIVATE billow_validation_support GTest::gtest)
+  target_link_libraries(billow_mpi_tests PRIVATE billow_validation_support GTest::gtest
+                        billow_test_flags)
+  billow_test_precompiled_headers(billow_mpi_tests)
   set(BILLOW_MPI_FILES_DIR ${CMAKE_CURRENT_BINARY_DIR}/mpi_files)
   file(MAKE_DIRECTORY ${BILLOW_MPI_FILES_DIR})
   set(BILLOW_MPI_GTESTS)

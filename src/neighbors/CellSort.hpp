@@ -78,4 +78,15 @@ cellSort(const Kokkos::View<double* [Dim], typename Space::memory_space>& x, Ind
     return r;
 }
 
+// The cell sort on the default execution space, compiled once per dimension
+// (src/neighbors/NeighborList.cpp).
+#define BILLOW_CELL_SORT_EXTERN(Dim)                                                               \
+    extern template CellSortResult<MemSpace> cellSort<Dim, ExecSpace>(                             \
+        const Kokkos::View<double* [Dim], MemSpace>&, Index, const CellGrid<Dim>&,                 \
+        const Kokkos::View<const ParticleId*, MemSpace>&);
+BILLOW_CELL_SORT_EXTERN(1)
+BILLOW_CELL_SORT_EXTERN(2)
+BILLOW_CELL_SORT_EXTERN(3)
+#undef BILLOW_CELL_SORT_EXTERN
+
 } // namespace billow

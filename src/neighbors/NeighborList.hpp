@@ -587,4 +587,17 @@ ListedRows listedRows(const NeighborList<Dim, Space>& list) {
     return listed;
 }
 
+// The list build and its decoding on the default execution space, compiled once per dimension
+// (src/neighbors/NeighborList.cpp) rather than in every unit that builds a list.
+#define BILLOW_NEIGHBOR_LIST_EXTERN(Dim)                                                           \
+    extern template NeighborList<Dim, ExecSpace> buildNeighborList<Dim, ExecSpace>(                \
+        const Kokkos::View<double* [Dim], MemSpace>&, const Kokkos::View<double*, MemSpace>&,      \
+        Index, Index, const CellGrid<Dim>&, NeighborCriterion,                                     \
+        const Kokkos::View<const ParticleId*, MemSpace>&, NeighborStorage);                        \
+    extern template ListedRows listedRows(const NeighborList<Dim, ExecSpace>&);
+BILLOW_NEIGHBOR_LIST_EXTERN(1)
+BILLOW_NEIGHBOR_LIST_EXTERN(2)
+BILLOW_NEIGHBOR_LIST_EXTERN(3)
+#undef BILLOW_NEIGHBOR_LIST_EXTERN
+
 } // namespace billow
