@@ -233,6 +233,9 @@ billow_room(io HOST
           src/io/InitialConditions.cpp src/io/Progress.cpp src/io/Restart.cpp src/io/Snapshot.cpp
   LINKS billow::comm yaml-cpp ${HDF5_C_LIBRARIES})
 target_include_directories(billow_io SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
+# Under CMAKE_UNITY_BUILD (the CUDA check: nvcc pays seconds per unit before it compiles a
+# line) the generated units stay units of their own, each a heavy one to compile in parallel.
+set_source_files_properties(${BILLOW_INSTANTIATIONS} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 billow_room(hydro
   SOURCES src/hydro/BadParticle.cpp src/hydro/HydroDriver.cpp src/hydro/SchemeRegistry.cpp
           src/hydro/SharedSteps.cpp src/hydro/SmoothingLengthSolver.cpp

@@ -14,8 +14,6 @@ namespace billow::analysis {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 std::string number(double x) {
     char s[32];
     std::snprintf(s, sizeof(s), "%.10g", x);

@@ -11,7 +11,6 @@ namespace billow::analysis {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 const Dataset* findDataset(const ParticleData& p, const std::string& name) {
     for (const auto& d : p.extra)

@@ -10,10 +10,14 @@
 #include "core/ParticleData.hpp"
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
 namespace billow::analysis {
+
+//! A diagnostic without a value (no fit, too few particles): NaN, which the CSVs write as nan.
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 //! One snapshot's particles with the fields the diagnostics read.
 struct KhiFrame {

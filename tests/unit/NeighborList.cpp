@@ -300,8 +300,8 @@ std::size_t checkDecodedRows(const Scenario& s, unsigned seed, unsigned wrap = 0
                                      decoded.neighbors.begin() + decoded.offsets[i + 1]);
         EXPECT_EQ(row, expected) << "row " << i;
         if constexpr (std::is_same_v<MemSpace, Kokkos::HostSpace>) {
-            Impl::ListCursor<3, ExecSpace> bits(list, i);
-            Impl::CellCursor<3, ExecSpace> cells(list, i);
+            billow::Impl::ListCursor<3, ExecSpace> bits(list, i);
+            billow::Impl::CellCursor<3, ExecSpace> cells(list, i);
             const auto fill = [&](Index* batch) {
                 return storage == NeighborStorage::Bits ? bits.fill<64>(batch)
                                                         : cells.fill<64>(batch);

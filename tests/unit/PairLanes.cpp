@@ -79,7 +79,8 @@ ProbeResult runProbe(const NeighborList<3>& list, const VectorView<3>& x,
                      const ScalarView<>& value) {
     OrderProbe probe{value, ScalarView<>("sum", list.n_query), ScalarView<>("chain", list.n_query),
                      Kokkos::View<int*, MemSpace>("n", list.n_query)};
-    Impl::neighborTraversal<Lanes, 3>("test::probe", list, x, probe, Impl::AllRows{}, list.n_query);
+    billow::Impl::neighborTraversal<Lanes, 3>("test::probe", list, x, probe,
+                                              billow::Impl::AllRows{}, list.n_query);
     const auto sum = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), probe.sum);
     const auto chain = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), probe.chain);
     const auto n = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), probe.n);
@@ -434,8 +435,8 @@ std::vector<double> velocityGradients(const NeighborList<3>& list, const Particl
     pass.rho = SingleView<>("rho", p.nLocal());
     Kokkos::deep_copy(pass.rho, 1.0f);
     pass.grad_v = TensorView<3>("grad_v", p.nLocal());
-    Impl::neighborTraversal<Lanes, 3>("test::velocityGradient", list, p.x, pass, Impl::AllRows{},
-                                      list.n_query);
+    billow::Impl::neighborTraversal<Lanes, 3>("test::velocityGradient", list, p.x, pass,
+                                              billow::Impl::AllRows{}, list.n_query);
     const auto G = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pass.grad_v);
     return {G.data(), G.data() + G.size()};
 }

@@ -31,13 +31,13 @@ TEST(SchemeContract, TheSchemesMeetIt) {
 }
 
 TEST(SchemeContract, DetectorsSeeMissingAndMistypedMembers) {
-    EXPECT_TRUE(Impl::HasDensity<WrongForce>::value);
-    EXPECT_FALSE(Impl::HasForce<WrongForce>::value);
-    EXPECT_FALSE(Impl::HasRestoreState<WrongForce>::value);
-    EXPECT_FALSE(Impl::HasParams<WrongForce>::value);
-    EXPECT_TRUE(Impl::HasForce<Sph>::value);
-    EXPECT_TRUE(Impl::HasReactions<Mfm>::value);
-    EXPECT_FALSE(Impl::HasReactions<Sph>::value);
+    EXPECT_TRUE(billow::Impl::HasDensity<WrongForce>::value);
+    EXPECT_FALSE(billow::Impl::HasForce<WrongForce>::value);
+    EXPECT_FALSE(billow::Impl::HasRestoreState<WrongForce>::value);
+    EXPECT_FALSE(billow::Impl::HasParams<WrongForce>::value);
+    EXPECT_TRUE(billow::Impl::HasForce<Sph>::value);
+    EXPECT_TRUE(billow::Impl::HasReactions<Mfm>::value);
+    EXPECT_FALSE(billow::Impl::HasReactions<Sph>::value);
 }
 
 } // namespace
